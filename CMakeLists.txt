@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as CXX: FindHDF5's C component try-compiles a C file.
+project(flotsam VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FLOTSAM_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+option(FLOTSAM_TESTS "Build the GoogleTest suites" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+file(GLOB_RECURSE FLOTSAM_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sph/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/frontier/*.cpp ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/run/*.cpp)
+
+add_library(flotsam_lib STATIC ${FLOTSAM_SOURCES})
+set_target_properties(flotsam_lib PROPERTIES OUTPUT_NAME flotsam)
+target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(flotsam_lib PRIVATE ${HDF5_DEFINITIONS}
+  FLOTSAM_VERSION="${PROJECT_VERSION}")
+target_compile_options(flotsam_lib PRIVATE -Wall -Wextra -Wpedantic)
+if(FLOTSAM_NATIVE)
+  target_compile_options(flotsam_lib PUBLIC -march=native)
+endif()
+target_link_libraries(flotsam_lib PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE assimp::assimp yaml-cpp ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+
+add_executable(flotsam src/app/main.cpp)
+file(GLOB FLOTSAM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+list(REMOVE_ITEM FLOTSAM_APP_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+target_sources(flotsam PRIVATE ${FLOTSAM_APP_SOURCES})
+target_compile_options(flotsam PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(flotsam PRIVATE flotsam_lib CLI11::CLI11)
+
+if(FLOTSAM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+// Errors carry what a user needs to fix the input: the file, the line and the object at fault.
+// The command line maps InputError to exit code 2, UnstableRun to 3, anything else to 1.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace flotsam {
+
+// Where in an input file something was found. line is 1-based; 0 means "unknown".
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string key;  // dotted scene path, e.g. "frontiers.0.kind"
+
+  // "scene.yaml:12:5 (frontiers.0.kind)", leaving out what is unknown.
+  std::string describe() const;
+};
+
+// Bad input: a scene, a mesh or an option. Exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, const std::string& what);
+  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  const SourceLocation& where() const { return where_; }
+
+ private:
+  SourceLocation where_;
+};
+
+// The watchdog stopped the run (NaN, density out of range, dt collapse...). Exit code 3.
+class UnstableRun : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace flotsam

@@ -1,0 +1,22 @@
+// probes.csv (DESIGN.md contract): header t,probe,quantity,value; one row per probe value per
+// output time, flushed after every write so a killed run keeps what it measured.
+// quantity is one of free-surface, pressure, velocity (the speed |u|; the components go in rows
+// velocity-x, velocity-y, velocity-z), front.
+#pragma once
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace flotsam {
+
+class ProbesWriter {
+ public:
+  explicit ProbesWriter(const std::filesystem::path& file);
+  void write(double t, const std::string& probe, const std::string& quantity, double value);
+
+ private:
+  std::ofstream out_;
+  std::filesystem::path file_;
+};
+
+}  // namespace flotsam

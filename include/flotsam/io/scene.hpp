@@ -1,0 +1,147 @@
+// The scene: what a simulation is, as read from a YAML file (the model, never changed by a run).
+// Keys fixed by DESIGN.md keep their names; every value is a word or a number in SI units.
+// 2D scenes live in the x-z plane: a point given as [x, z] is stored as (x, 0, z); a point given
+// as [x, y, z] in 2D keeps y = 0. Paths are absolute here (resolved against the scene's folder).
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flotsam/core/errors.hpp"
+#include "flotsam/core/types.hpp"
+
+namespace flotsam {
+
+enum class KernelKind { CubicSpline, WendlandC2 };
+// The kernel whose gradient the fluid pressure term uses: SPHERA's anti-clustering kernel
+// (Gallati & Braschi) or the same kernel as everything else.
+enum class PressureKernelKind { AntiClustering, Same };
+enum class FrontierKind { SemiAnalytic, Particles };
+// Which side of a frontier's surface holds the fluid: inside a tank, outside an obstacle.
+enum class FluidSide { Inside, Outside };
+enum class ProbeQuantity { FreeSurface, Pressure, Velocity, Front };
+
+struct Box {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+};
+
+// A rotation given in the scene, either as a quaternion [w, x, y, z] or as axis and angle (deg).
+struct Orientation {
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+};
+
+struct FluidSpec {
+  double density = 1000.0;         // rho_ref [kg/m3]
+  double sound_speed = 0.0;        // c [m/s]; from bulk_modulus when that is given
+  double artificial_viscosity = 0.05;  // Monaghan alpha
+  double density_diffusion = 0.1;  // delta-SPH delta; 0 switches it off
+  KernelKind kernel = KernelKind::CubicSpline;
+  PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
+};
+
+struct ResolutionSpec {
+  double dx = 0.0;           // fluid lattice spacing [m]
+  double h_over_dx = 1.3;    // smoothing length h = h_over_dx * dx (paper: 1.3)
+};
+
+struct TimeSpec {
+  double start = 0.0;
+  double end = 0.0;
+  double cfl = 0.1;  // dt = cfl * 2h / (c + |u|max), the paper's definition
+};
+
+struct FrontierSpec {
+  std::string name;
+  FrontierKind kind = FrontierKind::SemiAnalytic;
+  FluidSide side = FluidSide::Inside;
+  std::optional<std::filesystem::path> mesh;  // any format assimp reads
+  std::optional<Box> box;                     // a box instead of a mesh
+  bool open_top = false;                      // a box without its top face (z = max)
+  std::optional<Vec3> position;               // mesh centroid moved here (after orientation)
+  Orientation orientation;
+  double scale = 1.0;                         // mesh units to metres
+  SourceLocation where;
+};
+
+struct FluidBlockSpec {
+  std::optional<Box> box;
+  std::optional<std::filesystem::path> mesh;  // a closed mesh, filled on the lattice
+  std::optional<Vec3> position;
+  Orientation orientation;
+  double scale = 1.0;
+  Vec3 velocity = Vec3::Zero();  // initial velocity of the block
+  SourceLocation where;
+};
+
+struct ProbeSpec {
+  std::string name;
+  ProbeQuantity quantity = ProbeQuantity::Pressure;
+  // free-surface: a horizontal position ((x, y) in 3D, x in 2D; z unused);
+  // pressure, velocity: a point; front: unused (the front runs along +x unless direction says).
+  Vec3 at = Vec3::Zero();
+  Vec3 direction = Vec3::UnitX();  // front only
+  SourceLocation where;
+};
+
+struct OutputSpec {
+  double every = 0.05;          // particle frames (fields.h5) every this many seconds
+  double probes_every = 0.0;    // probes.csv; 0 means "as often as frames / 10"
+  double checkpoint_every = 0.0;  // accepted for the contract; checkpoints are not written yet
+  bool fields = true;           // write fields.h5 at all
+};
+
+struct WatchdogSpec {
+  double min_density_ratio = 0.5;  // rho/rho_ref below this stops the run
+  double max_density_ratio = 1.5;
+  double min_dt_ratio = 1e-3;      // dt below this fraction of the first dt stops the run
+};
+
+// What `flotsam validate` runs and how it scores each run against the case's reference.
+struct ValidationSpec {
+  std::vector<double> dx;             // resolutions, coarse to fine
+  std::optional<std::filesystem::path> reference;
+  std::string metric;                 // e.g. "hydrostatic-pressure", "front-position"
+  std::vector<double> window;         // metric-specific, e.g. [T_min, T_max] for the front
+  double length_scale = 0.0;          // e.g. column width a for the Martin & Moyce scaling
+};
+
+struct Scene {
+  std::filesystem::path file;  // the scene file itself (absolute)
+  std::string name;
+  int dimensions = 3;          // 2 or 3
+  Vec3 gravity{0.0, 0.0, -9.81};
+  FluidSpec fluid;
+  ResolutionSpec resolution;
+  TimeSpec time;
+  std::optional<Box> domain;   // particles outside it stop the run; default: frontiers' box + 4h
+  std::vector<FrontierSpec> frontiers;
+  std::vector<FluidBlockSpec> fluid_blocks;
+  std::vector<ProbeSpec> probes;
+  OutputSpec output;
+  WatchdogSpec watchdog;
+  std::optional<ValidationSpec> validation;
+
+  double h() const { return resolution.h_over_dx * resolution.dx; }
+};
+
+// A --set KEY=VALUE override: KEY is a dotted path into the scene, list items by index.
+struct Override {
+  std::string key;
+  std::string value;  // parsed as YAML (so "[0, 0, -9.81]" and "particles" both work)
+};
+
+// Parses KEY=VALUE; throws InputError naming the option when there is no '='.
+Override parse_override(const std::string& text);
+
+// Reads, overrides and validates a scene. Throws InputError naming the file, line and key of the
+// first problem (an unknown key names the nearest valid one).
+Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+// The same from text in memory (for tests); `file` only names the source in messages and
+// resolves relative paths.
+Scene parse_scene(const std::string& yaml_text, const std::filesystem::path& file,
+                  const std::vector<Override>& overrides = {});
+
+}  // namespace flotsam

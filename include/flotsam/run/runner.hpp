@@ -1,0 +1,29 @@
+// Runs a scene from start to end and writes the output directory (DESIGN.md contracts):
+// summary.json, run.log, fields.h5 + fields.xdmf, probes.csv. A watchdog stop leaves every file
+// written so far readable and summary.json with status "unstable" and the diagnosis.
+#pragma once
+#include <filesystem>
+
+#include "flotsam/io/scene.hpp"
+#include "flotsam/io/summary_json.hpp"
+
+namespace flotsam {
+
+struct RunOptions {
+  std::filesystem::path out_dir = "out";
+  int threads = 0;      // 0: OpenMP's default
+  bool quiet = false;   // no progress bar, no log echo
+};
+
+struct RunResult {
+  RunSummary summary;
+  int exit_code = 0;    // 0 done, 3 stopped by the watchdog
+};
+
+// Throws InputError for a scene that cannot be built (after writing summary.json "error").
+RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// The version string written into summaries.
+const char* flotsam_version();
+
+}  // namespace flotsam

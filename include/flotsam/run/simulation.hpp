@@ -1,0 +1,89 @@
+// A simulation = a constant model (what the scene is, built once) and a mutable state (what
+// changes each step), like MuJoCo's mjModel/mjData. No global state: two simulations can run
+// side by side.
+//
+// One step (DESIGN.md "One step, as data flows"), leap-frog in kick-drift-kick form with one
+// evaluation of the rates per step (second order for the conservative forces):
+//   1. dt from the CFL, the acceleration bound (and dt collapse -> watchdog);
+//   2. half kick u += dt/2 a, rho += dt/2 drho; drift x += dt u;
+//   3. neighbour grid: counting sort, particles reordered into cell order;
+//   4. predicted fields at the new positions: u* = u + dt/2 a, rho* = rho + dt/2 drho,
+//      p* from the equation of state eq. (3);
+//   5. solid-particle pressures eq. (14) (particle walls); fluid rates eq. (1)-(2) with the
+//      frontier terms;
+//   6. second half kick with the new rates; equation of state;
+//   7. watchdog (NaN, density range, domain, walls).
+// Stages a scene does not need are not built: the list is in Model::stages.
+#pragma once
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
+#include "flotsam/frontier/wall_geometry.hpp"
+#include "flotsam/io/scene.hpp"
+#include "flotsam/sph/fluid_particles.hpp"
+#include "flotsam/sph/fluid_rates.hpp"
+#include "flotsam/sph/neighbour_grid.hpp"
+#include "flotsam/sph/solid_particles.hpp"
+
+namespace flotsam {
+
+struct Model {
+  Scene scene;
+  FluidConstants k;
+  Box domain;                               // particles outside stop the run
+  double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
+  std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
+  std::vector<std::string> stages;          // the stages built, in step order
+  std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
+};
+
+struct State {
+  FluidParticles fluid;
+  SolidParticles solids;   // wall particles (kind: particles frontiers)
+  NeighbourGrid grid;      // fluid particles
+  NeighbourGrid solid_grid;
+  RateDiagnostics diagnostics;
+  double t = 0.0;
+  double dt = 0.0;         // of the last step
+  double dt_first = 0.0;
+  long steps = 0;
+  std::map<std::string, double> stage_seconds;
+  // scratch buffers, kept to avoid allocating in the step
+  std::vector<std::uint32_t> order;
+  std::vector<double> scratch;
+  std::vector<std::int32_t> scratch_id;
+};
+
+class Simulation {
+ public:
+  // Builds the model and the initial state (hydrostatic density in each fluid block).
+  // Throws InputError for a scene that cannot be built.
+  explicit Simulation(const Scene& scene);
+
+  // Advances one step; throws UnstableRun with what diverged, where and when.
+  void step();
+
+  // The dt the next step will take.
+  double next_dt() const;
+
+  const Model& model() const { return model_; }
+  const State& state() const { return state_; }
+  long particle_count() const { return static_cast<long>(state_.fluid.size()); }
+
+ private:
+  void build_fluid();
+  void build_frontiers();
+  void sort_particles();
+  void predict(double half_dt);
+  void evaluate_rates();
+  void check_state() const;
+
+  Model model_;
+  State state_;
+};
+
+}  // namespace flotsam

@@ -1,0 +1,45 @@
+// Validation: a case's error against its reference, and `flotsam validate CASE_DIR`, which
+// runs the case at each resolution of validation.dx and writes validation.csv
+// (case,dx,n_particles,steps,wall_s,metric,error) and error_vs_runtime.png (log-log).
+//
+// Metrics (validation.metric):
+//  - hydrostatic-pressure: at the end of the run, the rms over fluid particles deeper than 2h
+//    of (p - rho g (H - z)) / (rho g H), H the initial free-surface height; also reported:
+//    max-speed, the largest particle speed over sqrt(g H).
+//  - front-position: the surge front Z = x/a against T = t sqrt(2g/a) (a =
+//    validation.length_scale, the column width; Martin & Moyce 1952), the rms relative error of
+//    Z at the reference times inside validation.window [T_min, T_max]; the front comes from the
+//    scene's `front` probe.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "flotsam/io/scene.hpp"
+#include "flotsam/run/runner.hpp"
+
+namespace flotsam {
+
+struct MetricValue {
+  std::string metric;
+  double error;
+};
+
+// Reads a finished run's outputs in run_dir and scores them; InputError when the scene has no
+// validation section or the metric is unknown.
+std::vector<MetricValue> evaluate_metric(const Scene& scene, const std::filesystem::path& run_dir);
+
+// Draws the case's comparison with its reference into run_dir (PNG via gnuplot); returns false,
+// having said how to get the plots, when gnuplot is missing.
+bool plot_comparison(const Scene& scene, const std::filesystem::path& run_dir);
+
+struct ValidateOptions {
+  RunOptions run;
+  std::vector<Override> overrides;
+  int levels = 0;  // 0: every resolution
+};
+
+// Returns the process exit code (0, or 3 when a run stopped as unstable).
+int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options);
+
+}  // namespace flotsam

@@ -1,0 +1,29 @@
+// Solid particles that the fluid sees through the free-slip coupling of the paper (eq. 12-14,
+// Adami et al. 2012 adapted by Amicarelli et al.): wall particles of `kind: particles`
+// frontiers now, body particles later. Flat arrays, like FluidParticles.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "flotsam/core/types.hpp"
+
+namespace flotsam {
+
+struct SolidParticles {
+  std::vector<double> x, y, z;     // position
+  std::vector<double> vx, vy, vz;  // velocity (0 for fixed walls)
+  std::vector<double> ax, ay, az;  // acceleration a_s of eq. (14) (0 for fixed walls)
+  std::vector<double> nx, ny, nz;  // unit normal n_s, pointing INTO the solid (out of the fluid)
+  std::vector<double> volume;      // V_s = dx_s^d
+  std::vector<double> p;           // pressure p_s of eq. (14), recomputed every step
+  std::vector<std::int8_t> kind;   // 1 body particle, 2 wall particle (fields.h5 codes)
+  std::vector<std::int32_t> body;  // body index, -1 for walls
+
+  std::size_t size() const { return x.size(); }
+  void push_back(const Vec3& pos, const Vec3& normal_into_solid, double vol, std::int8_t k,
+                 std::int32_t b);
+  // Reorders every array so that new index k holds old index order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+}  // namespace flotsam

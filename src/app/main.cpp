@@ -1,0 +1,125 @@
+// The flotsam command line (DESIGN.md "Contracts: Command line").
+// Exit codes: 0 done, 2 bad input (scene, mesh, option), 3 stopped by the watchdog, 1 internal.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <omp.h>
+
+#include "flotsam/core/errors.hpp"
+#include "flotsam/io/scene.hpp"
+#include "flotsam/run/bench.hpp"
+#include "flotsam/run/runner.hpp"
+#include "flotsam/run/simulation.hpp"
+#include "flotsam/run/validation.hpp"
+
+namespace {
+
+using namespace flotsam;
+
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<Override> out;
+  for (const std::string& s : sets) out.push_back(parse_override(s));
+  return out;
+}
+
+int check(const std::string& file, const std::vector<std::string>& sets) {
+  const Scene scene = load_scene(file, parse_overrides(sets));
+  Simulation sim(scene);
+  const Model& m = sim.model();
+  const double dt = sim.next_dt();
+  std::cout << "scene " << scene.file.string() << " (" << scene.name << "): valid\n"
+            << "  " << scene.dimensions << "D, dx = " << m.k.dx << " m, h = " << m.k.h
+            << " m, c = " << m.k.c << " m/s\n"
+            << "  fluid particles: " << sim.particle_count() << "\n"
+            << "  wall particles: " << sim.state().solids.size() << "\n"
+            << "  frontiers: " << scene.frontiers.size() << ", probes: " << scene.probes.size()
+            << "\n"
+            << "  first dt = " << dt << " s, about "
+            << static_cast<long>(std::ceil((scene.time.end - scene.time.start) / dt))
+            << " steps to t = " << scene.time.end << " s\n"
+            << "  stages:";
+  for (const std::string& s : m.stages) std::cout << " " << s;
+  std::cout << " output\n";
+  for (const std::string& note : m.setup_notes) std::cout << "  " << note << "\n";
+  return 0;
+}
+
+int run(const std::string& file, const std::vector<std::string>& sets, const RunOptions& opt) {
+  const Scene scene = load_scene(file, parse_overrides(sets));
+  const RunResult r = run_scene(scene, opt);
+  if (r.exit_code == 3) std::cerr << "flotsam: run stopped as unstable: " << r.summary.message << "\n";
+  return r.exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flotsam: rigid bodies carried by free-surface flows (weakly compressible SPH)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", flotsam::flotsam_version());
+
+  std::string scene_file, out_dir = "out", case_dir;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+
+  CLI::App* run_cmd = app.add_subcommand("run", "run one simulation");
+  run_cmd->add_option("scene", scene_file, "scene file (YAML)")->required();
+  run_cmd->add_option("-o,--out", out_dir, "output directory");
+  run_cmd->add_option("--set", sets, "override a scene key: KEY=VALUE (dotted path)");
+  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  run_cmd->add_flag("--quiet", quiet, "no progress bar or log on stderr");
+
+  CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print what it builds");
+  check_cmd->add_option("scene", scene_file, "scene file (YAML)")->required();
+  check_cmd->add_option("--set", sets, "override a scene key: KEY=VALUE");
+
+  ValidateOptions vopt;
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate", "run a case at each of its resolutions; error vs run time");
+  validate_cmd->add_option("case", case_dir, "case folder (holding scene.yaml)")->required();
+  validate_cmd->add_option("-o,--out", out_dir, "output directory");
+  validate_cmd->add_option("--set", sets, "override a scene key for every run: KEY=VALUE");
+  validate_cmd->add_option("--threads", threads, "OpenMP threads");
+  validate_cmd->add_option("--levels", vopt.levels, "run only the first N resolutions");
+  validate_cmd->add_flag("--quiet", quiet, "no progress bar");
+
+  BenchOptions bopt;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "fluid-step throughput on this machine");
+  bench_cmd->add_option("--particles", bopt.particles, "about this many fluid particles");
+  bench_cmd->add_option("--steps", bopt.steps, "timed steps (after a warm-up)");
+  bench_cmd->add_option("--warmup", bopt.warmup, "untimed steps first");
+  bench_cmd->add_option("--threads", bopt.threads, "OpenMP threads");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    RunOptions opt{out_dir, threads, quiet};
+    if (*run_cmd) return run(scene_file, sets, opt);
+    if (*check_cmd) return check(scene_file, sets);
+    if (*validate_cmd) {
+      vopt.run = opt;
+      vopt.overrides = parse_overrides(sets);
+      return validate_case(case_dir, vopt);
+    }
+    if (*bench_cmd) {
+      std::cout << bench_json(run_bench(bopt)) << std::endl;
+      return 0;
+    }
+  } catch (const flotsam::InputError& e) {
+    std::cerr << "flotsam: " << e.what() << "\n";
+    return 2;
+  } catch (const flotsam::UnstableRun& e) {
+    std::cerr << "flotsam: unstable: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "flotsam: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,22 @@
+#include "flotsam/core/errors.hpp"
+
+#include <sstream>
+
+namespace flotsam {
+
+std::string SourceLocation::describe() const {
+  std::ostringstream s;
+  s << file;
+  if (line > 0) {
+    s << ':' << line;
+    if (column > 0) s << ':' << column;
+  }
+  if (!key.empty()) s << (file.empty() ? "" : " ") << '(' << key << ')';
+  return s.str();
+}
+
+InputError::InputError(SourceLocation where, const std::string& what)
+    : std::runtime_error(where.describe().empty() ? what : where.describe() + ": " + what),
+      where_(std::move(where)) {}
+
+}  // namespace flotsam

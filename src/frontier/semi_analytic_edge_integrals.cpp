@@ -1,0 +1,213 @@
+// Convex-wedge residuals (see the header). The wedge is built in a canonical frame: n_a = x,
+// n_b = (c, 0, s), edge along y through the origin, each plane a half-plane face reaching 8h
+// from the edge (beyond any support that meets the wedge's residual: d_a, d_b < 2h). The
+// quadrature uses the ray integrator with the two planes as control variates, so the rays
+// return E directly; only rays meeting both planes within 2h contribute, and their integrand
+// jumps on three kinds of meridians about the edge: the two planes' horizons and the plane
+// through x_0 and the edge (which plane a ray meets first); its radial tails are only C^2
+// where a hit crosses q = 2 (and q = 1 for the cubic spline), curves that are known in closed
+// form. Breaking the azimuth and, per azimuth, the polar variable there gives spectral
+// convergence (measured: 1e-8 with 8 x 8 nodes per piece).
+// At rho = 0 the split terms depend on the direction of approach: the row is evaluated at
+// rho = 1e-7 h, its limit.
+#include "flotsam/frontier/semi_analytic_edge_integrals.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "flotsam/frontier/semi_analytic_faces.hpp"
+
+namespace flotsam::semi_analytic {
+EdgeTable::EdgeTable(const RadialSet& radial, double cos_angle, int n_rho, int n_psi, int n_eta,
+                     int per_piece)
+    : radial_(radial),
+      c_(cos_angle),
+      s_(std::sqrt(std::max(0.0, 1.0 - cos_angle * cos_angle))),
+      h_(radial.h()),
+      n_rho_(n_rho),
+      n_psi_(n_psi),
+      n_eta_(n_eta),
+      per_piece_(per_piece),
+      d_rho_(2.0 * std::sqrt(2.0) * radial.h() / n_rho),
+      d_psi_(0.25 * std::numbers::pi / n_psi) {
+  table_.resize(static_cast<std::size_t>(n_rho + 1) * (n_psi + 1));
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int k = 0; k < static_cast<int>(table_.size()); ++k) {
+    const int i = k / (n_psi + 1), j = k % (n_psi + 1);
+    const double rho = std::max(i * d_rho_, 1e-7 * h_), psi = j * d_psi_;
+    table_[k] = quadrature(rho * std::cos(psi), rho * std::sin(psi));
+  }
+}
+
+EdgeValues EdgeTable::quadrature(double da, double db) const {
+  da = std::max(da, 0.0);
+  db = std::max(db, 0.0);
+  if (da >= 2.0 * h_ || db >= 2.0 * h_) return {};
+  const int dim = radial_.dim();
+  const double L = 8.0 * h_;
+  const Vec3 na(1.0, 0.0, 0.0), nb(c_, 0.0, s_), tb(s_, 0.0, -c_), ey(0.0, 1.0, 0.0);
+  WallGeometry g;
+  g.dim = dim;
+  if (dim == 3) {
+    auto quad = [&](const Vec3& p0, const Vec3& u, const Vec3& v, const Vec3& n) {
+      g.faces.push_back(WallFace{p0, p0 + u, p0 + u + v, n, 0});
+      g.faces.push_back(WallFace{p0, p0 + u + v, p0 + v, n, 0});
+    };
+    quad(-L * ey, 2.0 * L * ey, L * Vec3(0.0, 0.0, 1.0), na);
+    quad(-L * ey, 2.0 * L * ey, L * tb, nb);
+  } else {
+    g.faces.push_back(WallFace{Vec3::Zero(), L * Vec3(0.0, 0.0, 1.0), L * Vec3(0.0, 0.0, 1.0), na, 0});
+    g.faces.push_back(WallFace{Vec3::Zero(), L * tb, L * tb, nb, 0});
+  }
+  const PreparedWalls walls = prepare_walls(g, h_);
+  const Vec3 x(da, 0.0, (db - c_ * da) / s_);
+  const int ga = walls.faces.front().group, gb = walls.faces.back().group;
+  ControlVariates cv;
+  cv.planes = {ga, gb};
+  const std::array<LinePlane, 2> planes{LinePlane{da, na}, LinePlane{db, nb}};
+  const std::array<Vec3, 1> splits{Vec3(db * na - da * nb)};
+  const std::vector<Direction> dirs = line_directions(dim, h_, planes, splits, n_eta_, per_piece_);
+  std::vector<int> faces(walls.faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = static_cast<int>(i);
+  RayIntegrator rays(walls, radial_);
+  RayTerms t;
+  rays.integrate(x, faces, cv, dirs, t);
+  EdgeValues e;
+  e.gamma = t.gamma;
+  e.gx = t.grad.x();
+  e.gz = t.grad.z();
+  e.mxx = t.moment(0, 0);
+  e.mzz = t.moment(2, 2);
+  e.mxz = t.moment(0, 2);
+  e.myy = t.moment(1, 1);
+  for (std::size_t k = 0; k < t.ids.size(); ++k) {
+    (t.ids[k] == ga ? e.cont_a : e.cont_b) += t.cont[k];
+    (t.ids[k] == ga ? e.visc_a : e.visc_b) += t.visc[k];
+  }
+  return e;
+}
+
+std::vector<Direction> line_directions(int dim, double h, std::span<const LinePlane> planes,
+                                      std::span<const Vec3> splits, int n_eta, int per_piece) {
+  // Azimuth (about y, in the x-z plane) breaks: each plane's horizon, each split plane
+  // u . m = 0, and where a plane's hit at eta = 0 crosses q = 1 or q = 2 (so that the
+  // eta-integral is smooth in between). Per azimuth node, eta breaks where a hit crosses
+  // q = 1 or 2: t_k = d_k / (sqrt(1 - eta^2) kappa_k) with kappa_k = -perp . n_k.
+  const double half_pi = 0.5 * std::numbers::pi;
+  std::vector<double> breaks;
+  auto split = [&](const Vec3& m) {
+    if (m.norm() == 0.0) return;
+    breaks.push_back(angle_xz(m) + half_pi);
+    breaks.push_back(angle_xz(m) - half_pi);
+  };
+  for (const LinePlane& p : planes) split(p.n);
+  for (const Vec3& m : splits) split(m);
+  for (const LinePlane& p : planes)
+    for (double q : {1.0, 2.0}) {
+      const double r = p.d / (q * h);
+      if (r >= 1.0) continue;
+      const double beta = angle_xz(-p.n);
+      breaks.push_back(beta + std::acos(r));
+      breaks.push_back(beta - std::acos(r));
+    }
+  if (dim == 2) return circle_directions(breaks, 2 * per_piece);
+  const std::vector<Direction> phis = circle_directions(breaks, per_piece);
+  std::vector<double> gx, gw;
+  gauss_legendre(n_eta, gx, gw);
+  std::vector<Direction> dirs;
+  const Vec3 ey(0.0, 1.0, 0.0);
+  for (const Direction& ph : phis) {
+    std::vector<double> eb{-1.0, 1.0};
+    for (const LinePlane& p : planes) {
+      const double kappa = -ph.u.dot(p.n);
+      if (kappa <= 0.0) continue;
+      for (double q : {1.0, 2.0}) {
+        const double r = p.d / (q * h * kappa);
+        if (r >= 1.0) continue;
+        eb.push_back(std::sqrt(1.0 - r * r));
+        eb.push_back(-std::sqrt(1.0 - r * r));
+      }
+    }
+    std::sort(eb.begin(), eb.end());
+    for (std::size_t j = 0; j + 1 < eb.size(); ++j) {
+      const double half = 0.5 * (eb[j + 1] - eb[j]), mid = 0.5 * (eb[j + 1] + eb[j]);
+      if (half <= 0.0) continue;
+      for (int i = 0; i < n_eta; ++i) {
+        const double eta = mid + half * gx[i];
+        const double st = std::sqrt(std::max(0.0, 1.0 - eta * eta));
+        dirs.push_back({eta * ey + st * ph.u, ph.weight * half * gw[i]});
+      }
+    }
+  }
+  return dirs;
+}
+
+EdgeValues EdgeTable::at(double da, double db) const {
+  da = std::max(da, 0.0);
+  db = std::max(db, 0.0);
+  if (da >= 2.0 * h_ || db >= 2.0 * h_) return {};
+  // The table holds psi <= pi/4 (d_b <= d_a); the other half is the mirror image, which swaps
+  // the planes and reflects the (b1, b3) components by M = [[c, s], [s, -c]].
+  const bool mirror = db > da;
+  if (mirror) std::swap(da, db);
+  const double ur = std::hypot(da, db) / d_rho_, up = std::atan2(db, da) / d_psi_;
+  auto stencil = [](double u, int n, int& i0, double w[4]) {
+    i0 = std::clamp(static_cast<int>(u) - 1, 0, n - 3);
+    const double t = u - i0;
+    w[0] = -(t - 1.0) * (t - 2.0) * (t - 3.0) / 6.0;
+    w[1] = t * (t - 2.0) * (t - 3.0) / 2.0;
+    w[2] = -t * (t - 1.0) * (t - 3.0) / 2.0;
+    w[3] = t * (t - 1.0) * (t - 2.0) / 6.0;
+  };
+  int ir, ip;
+  double wr[4], wp[4];
+  stencil(ur, n_rho_, ir, wr);
+  stencil(up, n_psi_, ip, wp);
+  EdgeValues e;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      const double w = wr[a] * wp[b];
+      const EdgeValues& v = table_[static_cast<std::size_t>(ir + a) * (n_psi_ + 1) + ip + b];
+      e.gamma += w * v.gamma;
+      e.gx += w * v.gx;
+      e.gz += w * v.gz;
+      e.mxx += w * v.mxx;
+      e.mzz += w * v.mzz;
+      e.mxz += w * v.mxz;
+      e.myy += w * v.myy;
+      e.cont_a += w * v.cont_a;
+      e.cont_b += w * v.cont_b;
+      e.visc_a += w * v.visc_a;
+      e.visc_b += w * v.visc_b;
+    }
+  if (!mirror) return e;
+  const double c = c_, s = s_;
+  EdgeValues m = e;
+  m.gx = c * e.gx + s * e.gz;
+  m.gz = s * e.gx - c * e.gz;
+  // M [[xx, xz], [xz, zz]] M
+  m.mxx = c * c * e.mxx + 2.0 * c * s * e.mxz + s * s * e.mzz;
+  m.mzz = s * s * e.mxx - 2.0 * c * s * e.mxz + c * c * e.mzz;
+  m.mxz = c * s * e.mxx + (s * s - c * c) * e.mxz - c * s * e.mzz;
+  std::swap(m.cont_a, m.cont_b);
+  std::swap(m.visc_a, m.visc_b);
+  return m;
+}
+
+void EdgeTable::add(double da, double db, const Vec3& na, const Vec3& nb, int dim, double& gamma,
+                    Vec3& grad_p, Mat3& moment_p, Vec3& continuity, Mat3& viscosity) const {
+  if (da >= 2.0 * h_ || db >= 2.0 * h_) return;
+  const EdgeValues e = at(da, db);
+  const Vec3 b1 = na, b3 = (nb - c_ * na) / s_;
+  const Mat3 b11 = b1 * b1.transpose(), b33 = b3 * b3.transpose(), b13 = b1 * b3.transpose();
+  gamma += e.gamma;
+  grad_p += e.gx * b1 + e.gz * b3;
+  moment_p += e.mxx * b11 + e.mzz * b33 + e.mxz * (b13 + b13.transpose());
+  if (dim == 3) moment_p += e.myy * (Mat3::Identity() - b11 - b33);
+  continuity += e.cont_a * na + e.cont_b * nb;
+  viscosity += e.visc_a * (na * na.transpose()) + e.visc_b * (nb * nb.transpose());
+}
+
+}  // namespace flotsam::semi_analytic

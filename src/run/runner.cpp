@@ -1,0 +1,177 @@
+#include "flotsam/run/runner.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "flotsam/io/fields_h5.hpp"
+#include "flotsam/io/probes_csv.hpp"
+#include "flotsam/io/progress.hpp"
+#include "flotsam/io/run_log.hpp"
+#include "flotsam/run/probes.hpp"
+#include "flotsam/run/simulation.hpp"
+#include "flotsam/run/validation.hpp"
+
+namespace flotsam {
+
+const char* flotsam_version() {
+#ifdef FLOTSAM_VERSION
+  return FLOTSAM_VERSION;
+#else
+  return "unknown";
+#endif
+}
+
+namespace {
+
+// One frame of every particle: fluid first, then wall particles.
+void write_frame(FieldsWriter& writer, const Simulation& sim) {
+  const State& s = sim.state();
+  const FluidParticles& f = s.fluid;
+  const SolidParticles& w = s.solids;
+  const std::size_t nf = f.size(), n = nf + w.size();
+  std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n), rho(n), p(n);
+  std::vector<std::int8_t> kind(n, 0);
+  std::vector<std::int32_t> body(n, -1);
+  const double c2 = sim.model().k.c * sim.model().k.c, rho_ref = sim.model().k.rho_ref;
+  for (std::size_t i = 0; i < nf; ++i) {
+    x[i] = f.x[i], y[i] = f.y[i], z[i] = f.z[i];
+    vx[i] = f.vx[i], vy[i] = f.vy[i], vz[i] = f.vz[i];
+    rho[i] = f.rho[i], p[i] = c2 * (f.rho[i] - rho_ref);
+  }
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    const std::size_t i = nf + j;
+    x[i] = w.x[j], y[i] = w.y[j], z[i] = w.z[j];
+    vx[i] = w.vx[j], vy[i] = w.vy[j], vz[i] = w.vz[j];
+    p[i] = w.p[j], rho[i] = rho_ref + w.p[j] / c2;
+    kind[i] = w.kind[j], body[i] = w.body[j];
+  }
+  writer.write({s.t, x, y, z, vx, vy, vz, rho, p, kind, body});
+}
+
+void write_probes(ProbesWriter& writer, const Simulation& sim) {
+  const State& s = sim.state();
+  std::vector<double> pressure(s.fluid.size());
+  const double c2 = sim.model().k.c * sim.model().k.c;
+  for (std::size_t i = 0; i < pressure.size(); ++i)
+    pressure[i] = c2 * (s.fluid.rho[i] - sim.model().k.rho_ref);
+  const ProbeContext ctx{sim.model().k, s.fluid, pressure, s.grid,
+                         sim.model().walls ? &*sim.model().walls : nullptr, sim.model().floor_z};
+  for (const ProbeSpec& probe : sim.model().scene.probes)
+    for (const ProbeValue& v : measure_probe(probe, ctx)) writer.write(s.t, probe.name, v.quantity, v.value);
+}
+
+// Output times on a fixed grid t_start + k * every, robust to rounding.
+struct Schedule {
+  double start, every;
+  long next = 0;
+  bool due(double t) const { return every > 0 && t >= start + next * every - 1e-9 * every; }
+  void advance(double t) {
+    while (due(t)) ++next;
+  }
+};
+
+}  // namespace
+
+RunResult run_scene(const Scene& scene, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  std::filesystem::create_directories(options.out_dir);
+  const auto summary_file = options.out_dir / "summary.json";
+  RunLog log(options.out_dir / "run.log", !options.quiet);
+  RunResult result;
+  RunSummary& sum = result.summary;
+  sum.version = flotsam_version();
+  sum.scene = scene.file.string();
+  sum.dimensions = scene.dimensions;
+  sum.dx = scene.resolution.dx;
+  sum.threads = omp_get_max_threads();
+  sum.status = "running";
+
+  std::optional<Simulation> sim;
+  try {
+    sim.emplace(scene);
+  } catch (const InputError& e) {
+    sum.status = "error";
+    sum.message = e.what();
+    write_summary(summary_file, sum);
+    throw;
+  }
+  const Model& model = sim->model();
+  sum.n_fluid = sim->particle_count();
+  sum.n_wall_particles = static_cast<long>(sim->state().solids.size());
+  sum.stages = model.stages;
+  sum.stages.push_back("output");
+  write_summary(summary_file, sum);
+  log.line("scene " + scene.file.string() + ": " + std::to_string(scene.dimensions) + "D, " +
+           std::to_string(sum.n_fluid) + " fluid particles, dx = " + std::to_string(sum.dx) +
+           " m, " + std::to_string(sum.threads) + " threads");
+  for (const std::string& note : model.setup_notes) log.line(note);
+  std::string stages = "stages:";
+  for (const std::string& s : sum.stages) stages += " " + s;
+  log.line(stages);
+
+  std::optional<FieldsWriter> fields;
+  if (scene.output.fields) fields.emplace(options.out_dir);
+  std::optional<ProbesWriter> probes;
+  if (!scene.probes.empty()) probes.emplace(options.out_dir / "probes.csv");
+  const double probe_every =
+      scene.output.probes_every > 0 ? scene.output.probes_every : scene.output.every / 10.0;
+  Schedule frame_times{scene.time.start, scene.output.every};
+  Schedule probe_times{scene.time.start, probe_every};
+  Progress progress(scene.time.start, scene.time.end, !options.quiet);
+  std::map<std::string, double> output_seconds;
+
+  auto emit = [&]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double t = sim->state().t;
+    if (fields && frame_times.due(t)) write_frame(*fields, *sim), frame_times.advance(t);
+    if (probes && probe_times.due(t)) write_probes(*probes, *sim), probe_times.advance(t);
+    output_seconds["output"] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  emit();
+  try {
+    while (sim->state().t < scene.time.end - 1e-12) {
+      sim->step();
+      emit();
+      progress.update(sim->state().t, sim->state().steps);
+    }
+    sum.status = "ok";
+  } catch (const UnstableRun& e) {
+    sum.status = "unstable";
+    sum.message = e.what();
+    result.exit_code = 3;
+  }
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sum.steps = sim->state().steps;
+  sum.t_end = sim->state().t;
+  sum.wall_s = wall;
+  sum.particle_steps_per_s = wall > 0 ? static_cast<double>(sum.n_fluid) * sum.steps / wall : 0.0;
+  sum.stages_s = sim->state().stage_seconds;
+  sum.stages_s["output"] = output_seconds["output"];
+  sum.extra["dt_first"] = sim->state().dt_first;
+  sum.extra["sound_speed"] = model.k.c;
+  sum.extra["h"] = model.k.h;
+  write_summary(summary_file, sum);
+  std::ostringstream end;
+  end << (sum.status == "ok" ? "done" : "STOPPED (unstable)") << ": t = " << sum.t_end << " s, "
+      << sum.steps << " steps in " << wall << " s, " << sum.particle_steps_per_s
+      << " particle-steps/s";
+  log.line(end.str());
+  if (!sum.message.empty()) log.line(sum.message);
+  // A case with a reference also gets its comparison plot and its error in the log.
+  if (sum.status == "ok" && scene.validation) {
+    plot_comparison(scene, options.out_dir);
+    for (const MetricValue& m : evaluate_metric(scene, options.out_dir))
+      log.line("error against the reference: " + m.metric + " = " + std::to_string(m.error));
+  }
+  return result;
+}
+
+}  // namespace flotsam

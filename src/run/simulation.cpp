@@ -1,0 +1,333 @@
+#include "flotsam/run/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "flotsam/frontier/particle_wall_Adami2012.hpp"
+#include "flotsam/geometry/lattice_fill.hpp"
+#include "flotsam/geometry/mesh_import.hpp"
+
+namespace flotsam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Adds the seconds since `start` to a stage's total.
+struct StageTimer {
+  std::map<std::string, double>& totals;
+  const char* name;
+  Clock::time_point start = Clock::now();
+  ~StageTimer() { totals[name] += std::chrono::duration<double>(Clock::now() - start).count(); }
+};
+
+KernelShape base_shape(KernelKind k) {
+  return k == KernelKind::WendlandC2 ? KernelShape::WendlandC2 : KernelShape::CubicSpline;
+}
+
+std::string where_text(const Vec3& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+Box grown(Box b, double margin, int dim) {
+  b.min -= Vec3::Constant(margin);
+  b.max += Vec3::Constant(margin);
+  if (dim == 2) b.min.y() = b.max.y() = 0.0;
+  return b;
+}
+
+Box merged(const Box& a, const Box& b) {
+  return {a.min.cwiseMin(b.min), a.max.cwiseMax(b.max)};
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene) {
+  model_.scene = scene;
+  FluidConstants& k = model_.k;
+  k.dim = scene.dimensions;
+  k.rho_ref = scene.fluid.density;
+  k.c = scene.fluid.sound_speed;
+  k.dx = scene.resolution.dx;
+  k.h = scene.h();
+  k.mass = k.rho_ref * std::pow(k.dx, k.dim);
+  k.alpha = scene.fluid.artificial_viscosity;
+  k.delta = scene.fluid.density_diffusion;
+  k.g = scene.gravity;
+  k.base = base_shape(scene.fluid.kernel);
+  k.pressure = scene.fluid.pressure_kernel == PressureKernelKind::AntiClustering
+                   ? KernelShape::AntiClustering
+                   : k.base;
+  k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
+  state_.t = scene.time.start;
+
+  build_frontiers();
+  build_fluid();
+  model_.stages.insert(model_.stages.begin(), "neighbour-grid");
+  model_.stages.push_back("fluid-rates");
+  if (model_.walls) model_.stages.push_back("semi-analytic-frontiers");
+  model_.stages.insert(model_.stages.end(), {"integrate", "watchdog"});
+
+  sort_particles();
+  predict(0.0);
+  evaluate_rates();
+  state_.stage_seconds.clear();
+}
+
+void Simulation::build_frontiers() {
+  const Scene& scene = model_.scene;
+  const int dim = scene.dimensions;
+  const WallGeometry sa = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
+  const WallGeometry pw = build_wall_geometry(scene, FrontierKind::Particles);
+  std::optional<Box> bounds;
+  for (const WallGeometry* g : {&sa, &pw})
+    if (!g->faces.empty()) bounds = bounds ? merged(*bounds, g->bounds()) : g->bounds();
+  if (scene.domain) {
+    model_.domain = *scene.domain;
+  } else if (bounds) {
+    model_.domain = grown(*bounds, 4.0 * model_.k.h, dim);
+  } else {
+    throw InputError(SourceLocation{scene.file.string(), 0, 0, "domain"},
+                     "the scene has no frontiers, so nothing bounds the fluid: add a frontier "
+                     "(a tank) or a 'domain: {min, max}' box");
+  }
+  model_.floor_z = bounds ? bounds->min.z() : model_.domain.min.z();
+  state_.grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
+  state_.solid_grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
+
+  if (!sa.faces.empty()) {
+    const Kernel base{model_.k.base, dim, model_.k.h};
+    const Kernel pressure{model_.k.pressure, dim, model_.k.h};
+    model_.walls.emplace(sa, base, pressure);
+    std::ostringstream s;
+    s << "semi-analytic frontiers: " << sa.faces.size() << " faces, set-up "
+      << model_.walls->setup_seconds() << " s, " << model_.walls->memory_bytes() / 1024
+      << " KiB";
+    model_.setup_notes.push_back(s.str());
+  }
+  if (!pw.faces.empty()) {
+    // Wall particles sit on the fluid lattice continued behind the wall.
+    const Vec3 anchor = scene.fluid_blocks.empty() || !scene.fluid_blocks[0].box
+                            ? pw.bounds().min
+                            : scene.fluid_blocks[0].box->min;
+    state_.solids = make_wall_particles(pw, model_.k.dx, model_.k.h, anchor);
+    std::vector<std::uint32_t> order;
+    const long outside = state_.solid_grid.sort(state_.solids.x.data(), state_.solids.y.data(),
+                                                state_.solids.z.data(), state_.solids.size(),
+                                                order);
+    if (outside >= 0)
+      throw InputError(SourceLocation{scene.file.string(), 0, 0, "domain"},
+                       "a wall particle at " +
+                           where_text({state_.solids.x[outside], state_.solids.y[outside],
+                                       state_.solids.z[outside]}) +
+                           " lies outside the domain: enlarge 'domain'");
+    state_.solids.permute(order);
+    model_.stages.push_back("particle-wall-pressure");
+    model_.setup_notes.push_back("particle frontiers: " + std::to_string(state_.solids.size()) +
+                                 " wall particles");
+  }
+}
+
+void Simulation::build_fluid() {
+  const Scene& scene = model_.scene;
+  const FluidConstants& k = model_.k;
+  const WallGeometry pw = build_wall_geometry(scene, FrontierKind::Particles);
+  long removed = 0;
+  std::int32_t next_id = 0;
+  for (const FluidBlockSpec& block : scene.fluid_blocks) {
+    std::vector<Vec3> points;
+    if (block.box) {
+      points = fill_box(*block.box, k.dx, k.dim);
+    } else {
+      TriangleMesh mesh = import_checked_mesh(*block.mesh, block.where, /*allow_open=*/false);
+      place_mesh(mesh, block.scale, block.orientation, block.position);
+      points = fill_mesh(mesh, k.dx, k.dim);
+    }
+    // Keep only particles inside the fluid region: a block may overlap a wall or an obstacle.
+    std::vector<Vec3> kept;
+    kept.reserve(points.size());
+    for (const Vec3& p : points) {
+      bool inside = true;
+      WallTerms t;
+      if (model_.walls && model_.walls->terms(p, t)) inside = t.distance > 0.25 * k.dx;
+      if (inside && !pw.faces.empty()) inside = nearest_wall(pw, p).distance > 0.25 * k.dx;
+      if (inside) kept.push_back(p);
+    }
+    removed += static_cast<long>(points.size() - kept.size());
+    if (kept.empty())
+      throw InputError(block.where, "this fluid block holds no particle at dx = " +
+                                        std::to_string(k.dx) +
+                                        " m inside the frontiers: check its size and position");
+    // Hydrostatic start: p = rho_ref g.(x - x_s), x_s on the block's free surface, half a
+    // spacing above its top particles; rho from the equation of state eq. (3).
+    double top = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : kept) top = std::min(top, k.g.dot(p));
+    top -= k.g.norm() * 0.5 * k.dx;
+    for (const Vec3& p : kept) {
+      const double pressure = k.rho_ref * (k.g.dot(p) - top);
+      state_.fluid.push_back(p, block.velocity, k.rho_ref + pressure / (k.c * k.c), next_id++);
+    }
+  }
+  if (removed > 0)
+    model_.setup_notes.push_back(std::to_string(removed) +
+                                 " fluid particles removed: inside or too close to a frontier");
+}
+
+void Simulation::sort_particles() {
+  StageTimer timer{state_.stage_seconds, "neighbour-grid"};
+  FluidParticles& f = state_.fluid;
+  const long outside = state_.grid.sort(f.x.data(), f.y.data(), f.z.data(), f.size(), state_.order);
+  if (outside >= 0) {
+    std::ostringstream s;
+    s << "fluid particle " << f.id[outside] << " left the domain at "
+      << where_text(f.position(outside)) << " at t = " << state_.t << " s (step "
+      << state_.steps << ") with velocity " << where_text(f.velocity(outside))
+      << "; the domain is " << where_text(model_.domain.min) << " - "
+      << where_text(model_.domain.max)
+      << ". If the flow really leaves it, enlarge 'domain'; if the particle went through a "
+         "wall, lower time.cfl or refine resolution.dx";
+    throw UnstableRun(s.str());
+  }
+  f.permute(state_.order, state_.scratch, state_.scratch_id);
+}
+
+void Simulation::predict(double half_dt) {
+  FluidParticles& f = state_.fluid;
+  const double c2 = model_.k.c * model_.k.c, rho_ref = model_.k.rho_ref;
+  const std::size_t n = f.size();
+  for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(n);
+#pragma omp parallel for schedule(static) if (n > 8192)
+  for (std::size_t i = 0; i < n; ++i) {
+    f.pvx[i] = f.vx[i] + half_dt * f.ax[i];
+    f.pvy[i] = f.vy[i] + half_dt * f.ay[i];
+    f.pvz[i] = f.vz[i] + half_dt * f.az[i];
+    f.prho[i] = f.rho[i] + half_dt * f.drho[i];
+    f.p[i] = c2 * (f.prho[i] - rho_ref);  // eq. (3)
+  }
+}
+
+void Simulation::evaluate_rates() {
+  if (state_.solids.size() > 0) {
+    StageTimer timer{state_.stage_seconds, "particle-wall-pressure"};
+    compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
+  }
+  {
+    StageTimer timer{state_.stage_seconds, "fluid-rates"};
+    RateSources sources;
+    if (state_.solids.size() > 0) {
+      sources.solids = &state_.solids;
+      sources.solid_grid = &state_.solid_grid;
+    }
+    compute_fluid_rates(model_.k, state_.fluid, state_.grid, sources);
+  }
+  if (model_.walls) {
+    StageTimer timer{state_.stage_seconds, "semi-analytic-frontiers"};
+    add_semi_analytic_terms(model_.k, state_.fluid, *model_.walls, state_.diagnostics);
+  }
+}
+
+double Simulation::next_dt() const {
+  const FluidParticles& f = state_.fluid;
+  double u2 = 0.0, a2 = 0.0;
+  const std::size_t n = f.size();
+#pragma omp parallel for schedule(static) if (n > 8192) reduction(max : u2, a2)
+  for (std::size_t i = 0; i < n; ++i) {
+    u2 = std::max(u2, f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i]);
+    a2 = std::max(a2, f.ax[i] * f.ax[i] + f.ay[i] * f.ay[i] + f.az[i] * f.az[i]);
+  }
+  const FluidConstants& k = model_.k;
+  // METHOD.md section 1: the paper's CFL is defined on 2h (SPHERA's definition).
+  const double acoustic = model_.scene.time.cfl * 2.0 * k.h / (k.c + std::sqrt(u2));
+  const double force = a2 > 0.0 ? 0.25 * std::sqrt(k.h / std::sqrt(a2)) : acoustic;
+  return std::min(acoustic, force);
+}
+
+void Simulation::step() {
+  FluidParticles& f = state_.fluid;
+  const std::size_t n = f.size();
+  const double t_end = model_.scene.time.end;
+  double dt = next_dt();
+  if (state_.dt_first == 0.0) state_.dt_first = dt;
+  if (!(dt >= model_.scene.watchdog.min_dt_ratio * state_.dt_first)) {
+    std::ostringstream s;
+    s << "the time step collapsed to " << dt << " s (first step: " << state_.dt_first
+      << " s) at t = " << state_.t << " s, step " << state_.steps
+      << ": accelerations or velocities grew without bound";
+    throw UnstableRun(s.str());
+  }
+  // Land exactly on the end time rather than overshooting it.
+  if (state_.t + dt > t_end) dt = std::max(t_end - state_.t, 1e-12 * dt);
+  const double half = 0.5 * dt;
+  {
+    StageTimer timer{state_.stage_seconds, "integrate"};
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (std::size_t i = 0; i < n; ++i) {
+      f.vx[i] += half * f.ax[i], f.vy[i] += half * f.ay[i], f.vz[i] += half * f.az[i];
+      f.rho[i] += half * f.drho[i];
+      f.x[i] += dt * f.vx[i], f.y[i] += dt * f.vy[i], f.z[i] += dt * f.vz[i];
+    }
+  }
+  state_.t += dt;
+  sort_particles();
+  {
+    StageTimer timer{state_.stage_seconds, "integrate"};
+    predict(half);
+  }
+  evaluate_rates();
+  {
+    StageTimer timer{state_.stage_seconds, "integrate"};
+#pragma omp parallel for schedule(static) if (n > 8192)
+    for (std::size_t i = 0; i < n; ++i) {
+      f.vx[i] += half * f.ax[i], f.vy[i] += half * f.ay[i], f.vz[i] += half * f.az[i];
+      f.rho[i] += half * f.drho[i];
+    }
+  }
+  state_.dt = dt;
+  ++state_.steps;
+  StageTimer timer{state_.stage_seconds, "watchdog"};
+  check_state();
+}
+
+void Simulation::check_state() const {
+  const FluidParticles& f = state_.fluid;
+  const std::size_t n = f.size();
+  const double lo = model_.scene.watchdog.min_density_ratio * model_.k.rho_ref;
+  const double hi = model_.scene.watchdog.max_density_ratio * model_.k.rho_ref;
+  const double leak = -model_.k.dx;  // deeper than one spacing behind a semi-analytic wall
+  const bool has_distances = model_.walls.has_value() && state_.diagnostics.wall_distance.size() == n;
+  long bad_finite = -1, bad_density = -1, bad_wall = -1;
+#pragma omp parallel for schedule(static) if (n > 8192) reduction(max : bad_finite, bad_density, bad_wall)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sum = f.x[i] + f.y[i] + f.z[i] + f.vx[i] + f.vy[i] + f.vz[i] + f.rho[i];
+    if (!std::isfinite(sum)) bad_finite = std::max(bad_finite, static_cast<long>(i));
+    else if (!(f.rho[i] >= lo && f.rho[i] <= hi)) bad_density = std::max(bad_density, static_cast<long>(i));
+    if (has_distances && state_.diagnostics.wall_distance[i] < leak)
+      bad_wall = std::max(bad_wall, static_cast<long>(i));
+  }
+  auto report = [&](long i, const std::string& what, const std::string& advice) {
+    std::ostringstream s;
+    s << what << " at fluid particle " << f.id[i] << ", position " << where_text(f.position(i))
+      << ", velocity " << where_text(f.velocity(i)) << ", density " << f.rho[i] << " kg/m3, at t = "
+      << state_.t << " s (step " << state_.steps << ", dt = " << state_.dt << " s). " << advice;
+    throw UnstableRun(s.str());
+  };
+  if (bad_finite >= 0)
+    report(bad_finite, "a non-finite value (NaN or infinity) appeared",
+           "Lower time.cfl, or raise fluid.artificial_viscosity.");
+  if (bad_density >= 0)
+    report(bad_density, "the density left the allowed range [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "] kg/m3",
+           "Raise fluid.bulk_modulus (a stiffer fluid compresses less) or lower time.cfl; the "
+           "range is watchdog.min_density_ratio / max_density_ratio.");
+  if (bad_wall >= 0)
+    report(bad_wall, "a particle went through a semi-analytic frontier (" +
+                         std::to_string(state_.diagnostics.wall_distance[bad_wall]) +
+                         " m behind it)",
+           "Lower time.cfl or refine resolution.dx.");
+}
+
+}  // namespace flotsam

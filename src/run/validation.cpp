@@ -1,0 +1,209 @@
+#include "flotsam/run/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "flotsam/io/fields_reader.hpp"
+#include "flotsam/run/plots.hpp"
+
+namespace flotsam {
+namespace {
+
+using Series = std::vector<std::pair<double, double>>;
+
+// Two numeric columns, separated by spaces, tabs or commas; lines that do not start with two
+// numbers (headers, citations) are skipped.
+Series read_two_columns(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read the reference file " + file.string());
+  Series out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream s(line);
+    double a, b;
+    if (s >> a >> b) out.emplace_back(a, b);
+  }
+  if (out.empty()) throw InputError("the reference file " + file.string() + " holds no data");
+  return out;
+}
+
+// probes.csv rows of one probe quantity, in time order.
+Series read_probe(const std::filesystem::path& file, const std::string& quantity) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("no probes.csv in " + file.parent_path().string());
+  Series out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (cells.size() == 4 && cells[2] == quantity) out.emplace_back(std::stod(cells[0]), std::stod(cells[3]));
+  }
+  return out;
+}
+
+double interpolate(const Series& s, double t) {
+  if (s.empty()) return 0.0;
+  if (t <= s.front().first) return s.front().second;
+  if (t >= s.back().first) return s.back().second;
+  auto it = std::lower_bound(s.begin(), s.end(), std::make_pair(t, -1e300));
+  const auto& [t1, v1] = *it;
+  const auto& [t0, v0] = *(it - 1);
+  return v0 + (v1 - v0) * (t - t0) / (t1 - t0);
+}
+
+const ValidationSpec& spec_of(const Scene& scene) {
+  if (!scene.validation)
+    throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation"},
+                     "the scene has no 'validation' section, so there is nothing to compare with");
+  return *scene.validation;
+}
+
+std::vector<MetricValue> hydrostatic(const Scene& scene, const std::filesystem::path& dir) {
+  const auto h5 = dir / "fields.h5";
+  const LoadedFrame first = load_frame(h5, 0), last = load_frame(h5, -1);
+  const double g = scene.gravity.norm(), rho = scene.fluid.density;
+  double height = -1e300;
+  for (std::size_t i = 0; i < first.position.size(); ++i)
+    if (first.kind[i] == 0) height = std::max(height, first.position[i].z());
+  height += 0.5 * scene.resolution.dx;
+  const double deep = 2.0 * scene.h();
+  double sum = 0.0, speed = 0.0;
+  long count = 0;
+  for (std::size_t i = 0; i < last.position.size(); ++i) {
+    if (last.kind[i] != 0) continue;
+    speed = std::max(speed, last.velocity[i].norm());
+    const double depth = height - last.position[i].z();
+    if (depth <= deep) continue;
+    const double e = (last.pressure[i] - rho * g * depth) / (rho * g * height);
+    sum += e * e;
+    ++count;
+  }
+  return {{"pressure-rms", count ? std::sqrt(sum / count) : 1.0},
+          {"max-speed", speed / std::sqrt(g * height)}};
+}
+
+std::vector<MetricValue> front_position(const Scene& scene, const std::filesystem::path& dir) {
+  const ValidationSpec& v = spec_of(scene);
+  if (!v.reference || v.length_scale <= 0 || v.window.size() != 2)
+    throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation"},
+                     "front-position needs validation.reference, length_scale (the column width "
+                     "a) and window [T_min, T_max]");
+  const Series reference = read_two_columns(*v.reference);
+  const Series front = read_probe(dir / "probes.csv", "front");
+  if (front.empty()) throw InputError("front-position needs a probe with quantity: front");
+  const double a = v.length_scale, scale = std::sqrt(2.0 * scene.gravity.norm() / a);
+  double sum = 0.0;
+  long count = 0;
+  for (const auto& [T, Z] : reference) {
+    if (T < v.window[0] || T > v.window[1]) continue;
+    const double t = scene.time.start + T / scale;
+    if (t > front.back().first + 1e-9) continue;  // the run ended before this reference time
+    const double z_sim = interpolate(front, t) / a;
+    sum += std::pow((z_sim - Z) / Z, 2);
+    ++count;
+  }
+  if (count == 0) return {{"front-rms", 1.0}};
+  return {{"front-rms", std::sqrt(sum / count)}};
+}
+
+}  // namespace
+
+std::vector<MetricValue> evaluate_metric(const Scene& scene, const std::filesystem::path& dir) {
+  const ValidationSpec& v = spec_of(scene);
+  if (v.metric == "hydrostatic-pressure") return hydrostatic(scene, dir);
+  if (v.metric == "front-position") return front_position(scene, dir);
+  throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.metric"},
+                   "unknown metric '" + v.metric +
+                       "'; flotsam knows hydrostatic-pressure and front-position");
+}
+
+bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
+  if (!scene.validation) return true;
+  const ValidationSpec& v = *scene.validation;
+  if (v.metric == "front-position" && v.reference && v.length_scale > 0) {
+    const Series front = read_probe(dir / "probes.csv", "front");
+    const double a = v.length_scale, scale = std::sqrt(2.0 * scene.gravity.norm() / a);
+    Series sim;
+    for (const auto& [t, x] : front) sim.emplace_back((t - scene.time.start) * scale, x / a);
+    Series experiment;  // the part of the experiment the run covers
+    for (const auto& point : read_two_columns(*v.reference))
+      if (sim.empty() || point.first <= sim.back().first + 0.5) experiment.push_back(point);
+    return plot_lines(dir / "front.png", "Surge front: " + scene.name, "T = t sqrt(2g/a)",
+                      "Z = x/a",
+                      {{"flotsam", sim, "lines lw 2"},
+                       {"experiment", experiment, "points pt 7 ps 1.2"}});
+  }
+  if (v.metric == "hydrostatic-pressure") {
+    const LoadedFrame first = load_frame(dir / "fields.h5", 0), last = load_frame(dir / "fields.h5", -1);
+    double height = -1e300;
+    for (std::size_t i = 0; i < first.position.size(); ++i)
+      if (first.kind[i] == 0) height = std::max(height, first.position[i].z());
+    height += 0.5 * scene.resolution.dx;
+    const double rho_g = scene.fluid.density * scene.gravity.norm();
+    Series sim, exact{{0.0, 0.0}, {height, rho_g * height}};
+    for (std::size_t i = 0; i < last.position.size(); ++i)
+      if (last.kind[i] == 0) sim.emplace_back(height - last.position[i].z(), last.pressure[i]);
+    return plot_lines(dir / "pressure.png", "Still water: " + scene.name, "depth H - z [m]",
+                      "p [Pa]", {{"flotsam", sim, "points pt 7 ps 0.4"}, {"rho g (H - z)", exact, "lines lw 2"}});
+  }
+  return true;
+}
+
+int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options) {
+  const auto scene_file = case_dir / "scene.yaml";
+  const Scene base = load_scene(scene_file, options.overrides);
+  const ValidationSpec& v = spec_of(base);
+  if (v.dx.empty())
+    throw InputError(SourceLocation{scene_file.string(), 0, 0, "validation.dx"},
+                     "validation.dx lists no resolution");
+  const std::size_t levels =
+      options.levels > 0 ? std::min<std::size_t>(options.levels, v.dx.size()) : v.dx.size();
+  std::filesystem::create_directories(options.run.out_dir);
+  std::ofstream csv(options.run.out_dir / "validation.csv");
+  csv << "case,dx,n_particles,steps,wall_s,metric,error\n";
+  csv.precision(9);
+  std::map<std::string, Series> error_vs_time;
+  int code = 0;
+  for (std::size_t level = 0; level < levels; ++level) {
+    std::vector<Override> overrides = options.overrides;
+    std::ostringstream dx;
+    dx.precision(9);
+    dx << v.dx[level];
+    overrides.push_back({"resolution.dx", dx.str()});
+    const Scene scene = load_scene(scene_file, overrides);
+    RunOptions run = options.run;
+    run.out_dir = options.run.out_dir / ("dx-" + dx.str());
+    std::cerr << "validate " << base.name << ": dx = " << dx.str() << " -> " << run.out_dir.string()
+              << std::endl;
+    const RunResult r = run_scene(scene, run);
+    if (r.exit_code != 0) {
+      code = r.exit_code;
+      csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
+          << "," << r.summary.wall_s << ",unstable,nan\n";
+      continue;
+    }
+    for (const MetricValue& m : evaluate_metric(scene, run.out_dir)) {
+      csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
+          << "," << r.summary.wall_s << "," << m.metric << "," << m.error << "\n";
+      csv.flush();
+      error_vs_time[m.metric].emplace_back(r.summary.wall_s, m.error);
+      std::cerr << "  " << m.metric << " = " << m.error << " (wall " << r.summary.wall_s << " s)"
+                << std::endl;
+    }
+  }
+  std::vector<PlotSeries> series;
+  for (auto& [metric, points] : error_vs_time)
+    series.push_back({metric, points, "linespoints pt 7 ps 1.5 lw 2"});
+  plot_lines(options.run.out_dir / "error_vs_runtime.png", "Error against run time: " + base.name,
+             "wall time [s]", "error", series, /*log_log=*/true);
+  return code;
+}
+
+}  // namespace flotsam
