@@ -6,8 +6,9 @@
 // jumps on three kinds of meridians about the edge: the two planes' horizons and the plane
 // through x_0 and the edge (which plane a ray meets first); its radial tails are only C^2
 // where a hit crosses q = 2 (and q = 1 for the cubic spline), curves that are known in closed
-// form. Breaking the azimuth and, per azimuth, the polar variable there gives spectral
-// convergence (measured: 1e-8 with 8 x 8 nodes per piece).
+// form. Breaking the azimuth and, per azimuth, the polar angle there, graded geometrically
+// towards the planes' horizons (line_directions), gives spectral convergence (measured: 1e-8
+// with 8 x 8 nodes per piece).
 // At rho = 0 the split terms depend on the direction of approach: the row is evaluated at
 // rho = 1e-7 h, its limit.
 #include "flotsam/frontier/semi_analytic_edge_integrals.hpp"
@@ -31,13 +32,16 @@ EdgeTable::EdgeTable(const RadialSet& radial, double cos_angle, int n_rho, int n
       n_eta_(n_eta),
       per_piece_(per_piece),
       d_rho_(2.0 * std::sqrt(2.0) * radial.h() / n_rho),
-      d_psi_(0.25 * std::numbers::pi / n_psi) {
+      d_t_(1.0 / n_psi) {
   table_.resize(static_cast<std::size_t>(n_rho + 1) * (n_psi + 1));
 #pragma omp parallel for schedule(dynamic, 4)
   for (int k = 0; k < static_cast<int>(table_.size()); ++k) {
     const int i = k / (n_psi + 1), j = k % (n_psi + 1);
-    const double rho = std::max(i * d_rho_, 1e-7 * h_), psi = j * d_psi_;
-    table_[k] = quadrature(rho * std::cos(psi), rho * std::sin(psi));
+    const double rho = std::max(i * d_rho_, 1e-7 * h_), psi = std::atan(j * d_t_);
+    const EdgeValues e = quadrature(rho * std::cos(psi), rho * std::sin(psi));
+    const double v[11] = {e.gamma, e.gx,     e.gz,     e.mxx,    e.mzz,   e.mxz,
+                          e.myy,   e.cont_a, e.cont_b, e.visc_a, e.visc_b};
+    for (int q = 0; q < 16; ++q) table_[k].v[q] = q < 11 ? static_cast<float>(v[q]) : 0.0f;
   }
 }
 
@@ -58,7 +62,8 @@ EdgeValues EdgeTable::quadrature(double da, double db) const {
     quad(-L * ey, 2.0 * L * ey, L * Vec3(0.0, 0.0, 1.0), na);
     quad(-L * ey, 2.0 * L * ey, L * tb, nb);
   } else {
-    g.faces.push_back(WallFace{Vec3::Zero(), L * Vec3(0.0, 0.0, 1.0), L * Vec3(0.0, 0.0, 1.0), na, 0});
+    g.faces.push_back(
+        WallFace{Vec3::Zero(), L * Vec3(0.0, 0.0, 1.0), L * Vec3(0.0, 0.0, 1.0), na, 0});
     g.faces.push_back(WallFace{Vec3::Zero(), L * tb, L * tb, nb, 0});
   }
   const PreparedWalls walls = prepare_walls(g, h_);
@@ -90,11 +95,14 @@ EdgeValues EdgeTable::quadrature(double da, double db) const {
 }
 
 std::vector<Direction> line_directions(int dim, double h, std::span<const LinePlane> planes,
-                                      std::span<const Vec3> splits, int n_eta, int per_piece) {
-  // Azimuth (about y, in the x-z plane) breaks: each plane's horizon, each split plane
-  // u . m = 0, and where a plane's hit at eta = 0 crosses q = 1 or q = 2 (so that the
-  // eta-integral is smooth in between). Per azimuth node, eta breaks where a hit crosses
-  // q = 1 or 2: t_k = d_k / (sqrt(1 - eta^2) kappa_k) with kappa_k = -perp . n_k.
+                                       std::span<const Vec3> splits, int n_eta, int per_piece) {
+  // Azimuth phi (about y, in the x-z plane) breaks: each plane's horizon, each split plane
+  // u . m = 0, and where a plane's hit at theta = pi/2 crosses q = 2, 1, 1/2, 1/4, ... (q is
+  // polynomial in 1/cos(phi - beta), whose pole, the horizon, the pieces then approach only
+  // geometrically, as in PlaneIntegrals). Per azimuth node, the polar angle theta from y is
+  // broken likewise where t_k = d_k / (sin(theta) kappa_k), kappa_k = -perp . n_k, crosses
+  // those q, and integrated in theta (dOmega = sin(theta) dtheta dphi) so that no square root
+  // of 1 - eta^2 sits at a piece end.
   const double half_pi = 0.5 * std::numbers::pi;
   std::vector<double> breaks;
   auto split = [&](const Vec3& m) {
@@ -104,40 +112,43 @@ std::vector<Direction> line_directions(int dim, double h, std::span<const LinePl
   };
   for (const LinePlane& p : planes) split(p.n);
   for (const Vec3& m : splits) split(m);
-  for (const LinePlane& p : planes)
-    for (double q : {1.0, 2.0}) {
-      const double r = p.d / (q * h);
-      if (r >= 1.0) continue;
-      const double beta = angle_xz(-p.n);
+  // q levels 2, 1, 1/2, ... down to the plane's own distance d/h (hits have q >= d/h), or
+  // 1/256 (finer grading changed nothing above 1e-8).
+  auto levels = [&](double d, double kappa, auto&& add) {
+    for (double q = 2.0; q * h * kappa > d && q > 1.0 / 256; q *= 0.5) add(d / (q * h * kappa));
+  };
+  for (const LinePlane& p : planes) {
+    const double beta = angle_xz(-p.n);
+    levels(p.d, 1.0, [&](double r) {
       breaks.push_back(beta + std::acos(r));
       breaks.push_back(beta - std::acos(r));
-    }
+    });
+  }
   if (dim == 2) return circle_directions(breaks, 2 * per_piece);
   const std::vector<Direction> phis = circle_directions(breaks, per_piece);
   std::vector<double> gx, gw;
   gauss_legendre(n_eta, gx, gw);
   std::vector<Direction> dirs;
   const Vec3 ey(0.0, 1.0, 0.0);
+  const double pi = std::numbers::pi;
   for (const Direction& ph : phis) {
-    std::vector<double> eb{-1.0, 1.0};
+    std::vector<double> tb{0.0, pi};
     for (const LinePlane& p : planes) {
       const double kappa = -ph.u.dot(p.n);
       if (kappa <= 0.0) continue;
-      for (double q : {1.0, 2.0}) {
-        const double r = p.d / (q * h * kappa);
-        if (r >= 1.0) continue;
-        eb.push_back(std::sqrt(1.0 - r * r));
-        eb.push_back(-std::sqrt(1.0 - r * r));
-      }
+      levels(p.d, kappa, [&](double r) {
+        tb.push_back(std::asin(r));
+        tb.push_back(pi - std::asin(r));
+      });
     }
-    std::sort(eb.begin(), eb.end());
-    for (std::size_t j = 0; j + 1 < eb.size(); ++j) {
-      const double half = 0.5 * (eb[j + 1] - eb[j]), mid = 0.5 * (eb[j + 1] + eb[j]);
+    std::sort(tb.begin(), tb.end());
+    for (std::size_t j = 0; j + 1 < tb.size(); ++j) {
+      const double half = 0.5 * (tb[j + 1] - tb[j]), mid = 0.5 * (tb[j + 1] + tb[j]);
       if (half <= 0.0) continue;
       for (int i = 0; i < n_eta; ++i) {
-        const double eta = mid + half * gx[i];
-        const double st = std::sqrt(std::max(0.0, 1.0 - eta * eta));
-        dirs.push_back({eta * ey + st * ph.u, ph.weight * half * gw[i]});
+        const double th = mid + half * gx[i];
+        dirs.push_back(
+            {std::cos(th) * ey + std::sin(th) * ph.u, ph.weight * half * gw[i] * std::sin(th)});
       }
     }
   }
@@ -152,7 +163,8 @@ EdgeValues EdgeTable::at(double da, double db) const {
   // the planes and reflects the (b1, b3) components by M = [[c, s], [s, -c]].
   const bool mirror = db > da;
   if (mirror) std::swap(da, db);
-  const double ur = std::hypot(da, db) / d_rho_, up = std::atan2(db, da) / d_psi_;
+  // Uniform in t = tan(psi) = d_b/d_a on [0, 1]: no atan at run time.
+  const double ur = std::sqrt(da * da + db * db) / d_rho_, up = da > 0.0 ? db / da / d_t_ : 0.0;
   auto stencil = [](double u, int n, int& i0, double w[4]) {
     i0 = std::clamp(static_cast<int>(u) - 1, 0, n - 3);
     const double t = u - i0;
@@ -165,23 +177,16 @@ EdgeValues EdgeTable::at(double da, double db) const {
   double wr[4], wp[4];
   stencil(ur, n_rho_, ir, wr);
   stencil(up, n_psi_, ip, wp);
-  EdgeValues e;
+  // Floats, one cache line per entry: the 16-point sum vectorises.
+  alignas(64) float acc[16] = {};
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b) {
-      const double w = wr[a] * wp[b];
-      const EdgeValues& v = table_[static_cast<std::size_t>(ir + a) * (n_psi_ + 1) + ip + b];
-      e.gamma += w * v.gamma;
-      e.gx += w * v.gx;
-      e.gz += w * v.gz;
-      e.mxx += w * v.mxx;
-      e.mzz += w * v.mzz;
-      e.mxz += w * v.mxz;
-      e.myy += w * v.myy;
-      e.cont_a += w * v.cont_a;
-      e.cont_b += w * v.cont_b;
-      e.visc_a += w * v.visc_a;
-      e.visc_b += w * v.visc_b;
+      const float w = static_cast<float>(wr[a] * wp[b]);
+      const float* v = table_[static_cast<std::size_t>(ir + a) * (n_psi_ + 1) + ip + b].v;
+      for (int q = 0; q < 16; ++q) acc[q] += w * v[q];
     }
+  EdgeValues e{acc[0], acc[1], acc[2], acc[3], acc[4], acc[5],
+               acc[6], acc[7], acc[8], acc[9], acc[10]};
   if (!mirror) return e;
   const double c = c_, s = s_;
   EdgeValues m = e;
@@ -201,13 +206,18 @@ void EdgeTable::add(double da, double db, const Vec3& na, const Vec3& nb, int di
   if (da >= 2.0 * h_ || db >= 2.0 * h_) return;
   const EdgeValues e = at(da, db);
   const Vec3 b1 = na, b3 = (nb - c_ * na) / s_;
-  const Mat3 b11 = b1 * b1.transpose(), b33 = b3 * b3.transpose(), b13 = b1 * b3.transpose();
   gamma += e.gamma;
   grad_p += e.gx * b1 + e.gz * b3;
-  moment_p += e.mxx * b11 + e.mzz * b33 + e.mxz * (b13 + b13.transpose());
-  if (dim == 3) moment_p += e.myy * (Mat3::Identity() - b11 - b33);
+  // moment += mxx b1b1 + mzz b3b3 + mxz (b1b3 + b3b1) + myy (I - b1b1 - b3b3) (3D).
+  const double myy = dim == 3 ? e.myy : 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      moment_p(i, j) += (e.mxx - myy) * b1[i] * b1[j] + (e.mzz - myy) * b3[i] * b3[j] +
+                        e.mxz * (b1[i] * b3[j] + b3[i] * b1[j]) + (i == j ? myy : 0.0);
   continuity += e.cont_a * na + e.cont_b * nb;
-  viscosity += e.visc_a * (na * na.transpose()) + e.visc_b * (nb * nb.transpose());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      viscosity(i, j) += e.visc_a * na[i] * na[j] + e.visc_b * nb[i] * nb[j];
 }
 
 }  // namespace flotsam::semi_analytic

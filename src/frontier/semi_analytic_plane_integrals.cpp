@@ -3,11 +3,11 @@
 // is a polynomial in 1/mu on each side of q_X = 1 (the cubic spline's breakpoint, mu = x) but it
 // varies on the scale x near mu ~ x, so the mu range is cut into dyadic pieces
 // [x/2, x], [x, 2x], [2x, 4x], ..., each smooth with its pole (mu = 0) one piece-length away:
-// 24 Gauss-Legendre nodes per piece then give round-off accuracy (checked in the tests against
+// 20 Gauss-Legendre nodes per piece then give round-off accuracy (checked in the tests against
 // brute-force volume quadrature). 2D integrates in theta on the same pieces (mapped through
 // arccos) so that the 1/sqrt(1 - mu^2) of the angle measure never appears.
-// The table is uniform in x on [0, 2] with 4096 intervals and 4-point Lagrange interpolation:
-// error ~ 1e-12 (the plane terms are C^3 or better, with x^3 log x terms at x = 0 at worst).
+// The table is uniform in x on [0, 2] with 2048 intervals and 4-point Lagrange interpolation:
+// error ~ 1e-10, ~1e-8 in the first intervals, where x^2 log x terms limit the smoothness.
 #include "flotsam/frontier/semi_analytic_plane_integrals.hpp"
 
 #include <algorithm>
@@ -17,7 +17,7 @@
 namespace flotsam::semi_analytic {
 namespace {
 
-constexpr int kNodesPerPiece = 24;
+constexpr int kNodesPerPiece = 20;
 
 }  // namespace
 

@@ -125,8 +125,7 @@ RadialIntegral::RadialIntegral(KernelShape shape, Of of, int pow_q) {
   split_ = pieces.size() > 1 ? pieces[0].hi : 2.0;
 }
 
-RadialSet::RadialSet(const Kernel& base, const Kernel& pressure)
-    : dim_(base.dim), h_(base.h) {
+RadialSet::RadialSet(const Kernel& base, const Kernel& pressure) : dim_(base.dim), h_(base.h) {
   using Of = RadialIntegral::Of;
   const int d = dim_;
   gamma_ = RadialIntegral(base.shape, Of::Profile, d - 1);

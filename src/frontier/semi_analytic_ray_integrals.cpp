@@ -197,7 +197,8 @@ void RayIntegrator::integrate(const Vec3& x, std::span<const int> faces, const C
       }
     }
     const double w = dir.weight;
-    if (hit >= 0 && front && tmin < support) accumulate(u, w, radial_.at(tmin / h), rf[hit].local_group);
+    if (hit >= 0 && front && tmin < support)
+      accumulate(u, w, radial_.at(tmin / h), rf[hit].local_group);
     for (CvPlane& p : planes) {
       const double mu = -u.dot(p.n);
       p.t = mu > 0.0 && p.d < support * mu ? p.d / mu : kInf;

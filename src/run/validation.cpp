@@ -1,6 +1,7 @@
 #include "flotsam/run/validation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -89,7 +90,9 @@ std::vector<MetricValue> hydrostatic(const Scene& scene, const std::filesystem::
           {"max-speed", speed / std::sqrt(g * height)}};
 }
 
-std::vector<MetricValue> front_position(const Scene& scene, const std::filesystem::path& dir) {
+// (T, Z_experiment, Z_run) at the reference times inside the window that the run reached.
+std::vector<std::array<double, 3>> front_at_reference_times(const Scene& scene,
+                                                            const std::filesystem::path& dir) {
   const ValidationSpec& v = spec_of(scene);
   if (!v.reference || v.length_scale <= 0 || v.window.size() != 2)
     throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation"},
@@ -99,18 +102,21 @@ std::vector<MetricValue> front_position(const Scene& scene, const std::filesyste
   const Series front = read_probe(dir / "probes.csv", "front");
   if (front.empty()) throw InputError("front-position needs a probe with quantity: front");
   const double a = v.length_scale, scale = std::sqrt(2.0 * scene.gravity.norm() / a);
-  double sum = 0.0;
-  long count = 0;
+  std::vector<std::array<double, 3>> out;
   for (const auto& [T, Z] : reference) {
     if (T < v.window[0] || T > v.window[1]) continue;
     const double t = scene.time.start + T / scale;
     if (t > front.back().first + 1e-9) continue;  // the run ended before this reference time
-    const double z_sim = interpolate(front, t) / a;
-    sum += std::pow((z_sim - Z) / Z, 2);
-    ++count;
+    out.push_back({T, Z, interpolate(front, t) / a});
   }
-  if (count == 0) return {{"front-rms", 1.0}};
-  return {{"front-rms", std::sqrt(sum / count)}};
+  return out;
+}
+
+std::vector<MetricValue> front_position(const Scene& scene, const std::filesystem::path& dir) {
+  double sum = 0.0;
+  const auto points = front_at_reference_times(scene, dir);
+  for (const auto& [T, z_exp, z_run] : points) sum += std::pow((z_run - z_exp) / z_exp, 2);
+  return {{"front-rms", points.empty() ? 1.0 : std::sqrt(sum / points.size())}};
 }
 
 }  // namespace
@@ -170,6 +176,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
   csv << "case,dx,n_particles,steps,wall_s,metric,error\n";
   csv.precision(9);
   std::map<std::string, Series> error_vs_time;
+  std::vector<std::array<double, 3>> previous_front;  // of the previous resolution
   int code = 0;
   for (std::size_t level = 0; level < levels; ++level) {
     std::vector<Override> overrides = options.overrides;
@@ -196,6 +203,23 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
       error_vs_time[m.metric].emplace_back(r.summary.wall_s, m.error);
       std::cerr << "  " << m.metric << " = " << m.error << " (wall " << r.summary.wall_s << " s)"
                 << std::endl;
+    }
+    // The front's own convergence: its rms change from the previous, coarser resolution. Against
+    // the experiment the error stops falling once it is the model's (inviscid, free slip); this
+    // row shows whether the discretisation error still falls.
+    if (v.metric == "front-position") {
+      const auto front = front_at_reference_times(scene, run.out_dir);
+      if (!previous_front.empty() && previous_front.size() == front.size()) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < front.size(); ++i)
+          sum += std::pow((front[i][2] - previous_front[i][2]) / front[i][2], 2);
+        const double change = std::sqrt(sum / front.size());
+        csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
+            << "," << r.summary.wall_s << ",front-change," << change << "\n";
+        error_vs_time["front-change"].emplace_back(r.summary.wall_s, change);
+        std::cerr << "  front-change = " << change << std::endl;
+      }
+      previous_front = front;
     }
   }
   std::vector<PlotSeries> series;

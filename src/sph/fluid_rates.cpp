@@ -33,7 +33,9 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
   const double m = k.mass, c = k.c, c2 = c * c;
   const double visc = k.alpha * c * h;
   const double diffusion = 2.0 * k.delta * h * c;
-  const double rho_ref = k.rho_ref;
+  // The hydrostatic density difference of delta-SPH, rho_ref g.r / c^2, as one dot product.
+  const double hx = k.rho_ref * k.g.x() / c2, hy = k.rho_ref * k.g.y() / c2,
+               hz = k.rho_ref * k.g.z() / c2;
   const double gx = k.g.x(), gy = k.g.y(), gz = k.g.z();
   const double* x = f.x.data();
   const double* y = f.y.data();
@@ -43,12 +45,22 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
   const double* vz = f.pvz.data();
   const double* rho = f.prho.data();
   const double* p = f.p.data();
+  // Per-particle quotients, computed once rather than once per pair.
+  f.inv_rho.resize(n);
+  f.p_over_rho2.resize(n);
+  double* inv_rho = f.inv_rho.data();
+  double* pr2 = f.p_over_rho2.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    inv_rho[i] = 1.0 / rho[i];
+    pr2[i] = p[i] * inv_rho[i] * inv_rho[i];
+  }
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi = p[i];
-    const double p_over_rho2 = pi / (rhoi * rhoi);
+    const double p_over_rho2 = pr2[i];
     double axi = 0, ayi = 0, azi = 0, cont = 0, diff = 0;
 
     std::array<NeighbourGrid::Range, 9> rows;
@@ -59,18 +71,22 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
         const double dx = xi - x[j], dy = Dim == 3 ? yi - y[j] : 0.0, dz = zi - z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= support2 || r2 < 1e-24 * support2) continue;
-        const double dist = std::sqrt(r2), inv_r = 1.0 / dist, q = dist * inv_h;
+        const double inv_r = 1.0 / std::sqrt(r2), q = r2 * inv_r * inv_h;
         const double fc = kernel_f<Base>(q, inv_r, sig_base);
         const double fp = kernel_f<Press>(q, inv_r, sig_press);
         const double rhoj = rho[j];
-        const double vol = m / rhoj;
+        const double vol = m * inv_rho[j];
         const double u_dot_r =
             (vxi - vx[j]) * dx + (Dim == 3 ? (vyi - vy[j]) * dy : 0.0) + (vzi - vz[j]) * dz;
         cont += vol * u_dot_r * fc;
-        const double g_dot_r = gx * dx + gy * dy + gz * dz;
-        diff += vol * (rhoi - rhoj - rho_ref * g_dot_r / c2) * fc * r2 / (r2 + eta2);
-        const double pressure = -m * (p_over_rho2 + p[j] / (rhoj * rhoj)) * fp;
-        const double viscous = m * visc * u_dot_r / (0.5 * (rhoi + rhoj) * (r2 + eta2)) * fc;
+        // One division serves the viscosity's 1/(rho_bar (r^2 + eta^2)) and delta-SPH's
+        // r^2 / (r^2 + eta^2).
+        const double rho_sum = rhoi + rhoj;
+        const double inv_den = 1.0 / (rho_sum * (r2 + eta2));
+        const double h_dot_r = hx * dx + hy * dy + hz * dz;
+        diff += vol * (rhoi - rhoj - h_dot_r) * fc * r2 * rho_sum * inv_den;
+        const double pressure = -m * (p_over_rho2 + pr2[j]) * fp;
+        const double viscous = 2.0 * m * visc * u_dot_r * inv_den * fc;
         const double s = pressure + viscous;
         axi += s * dx;
         if constexpr (Dim == 3) ayi += s * dy;
@@ -93,7 +109,7 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
           const double fp = kernel_f<Press>(q, inv_r, sig_press);
           const double vs = s.volume[j];
           // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
-          const double pressure = -rho_ref * vs * (s.p[j] + pi) / (rhoi * rhoi) * fp;
+          const double pressure = -k.rho_ref * vs * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
           axi += pressure * dx;
           if constexpr (Dim == 3) ayi += pressure * dy;
           azi += pressure * dz;

@@ -24,30 +24,29 @@ namespace flotsam {
 // F = (1/r) dW/dr, gradients with respect to x). n_f is the normal of face f (into the fluid);
 // V'_f is the part of V_h' whose rays from x_0 leave the fluid through face f.
 struct WallTerms {
-  double gamma = 0.0;                    // int_V' W dV (base kernel)
-  Vec3 grad_p = Vec3::Zero();            // int_V' grad W dV (pressure kernel)
-  Mat3 moment_p = Mat3::Zero();          // int_V' r (x) grad W dV (pressure kernel), symmetric
-  // NOTE (changed from an earlier draft): continuity is a VECTOR, sum_f (n_f . int_V'f grad W dV) n_f
-  // (base kernel), because the continuity term is the scalar 2 rho_0 continuity . (u_w - u_0).
+  double gamma = 0.0;            // int_V' W dV (base kernel)
+  Vec3 grad_p = Vec3::Zero();    // int_V' grad W dV (pressure kernel)
+  Mat3 moment_p = Mat3::Zero();  // int_V' r (x) grad W dV (pressure kernel), symmetric
+  // NOTE (changed from an earlier draft): continuity is a VECTOR, sum_f (n_f . int_V'f grad W dV)
+  // n_f (base kernel), because the continuity term is the scalar 2 rho_0 continuity . (u_w - u_0).
   Vec3 continuity = Vec3::Zero();
-  Mat3 viscosity = Mat3::Zero();         // sum_f (n_f^T [int_V'f r_hat r_hat^T F dV] n_f) n_f n_f^T (base)
-  double distance = 0.0;                 // to the nearest wall, > 0 on the fluid side
-  Vec3 normal = Vec3::Zero();            // of the nearest wall, into the fluid
+  Mat3 viscosity = Mat3::Zero();  // sum_f (n_f^T [int_V'f r_hat r_hat^T F dV] n_f) n_f n_f^T (base)
+  double distance = 0.0;          // to the nearest wall, > 0 on the fluid side
+  Vec3 normal = Vec3::Zero();     // of the nearest wall, into the fluid
 };
 
 // Resolution of the precomputation (the defaults are the measured choices of the .cpp).
 struct SemiAnalyticSettings {
-  int map_subdivisions = 3;   // volume-map nodes per cell edge (cell ~ h, node spacing ~ h/3)
-  int polar_rays = 16;        // 3D ray directions: Gauss-Legendre nodes in cos(theta) ...
-  int azimuth_rays = 32;      // ... times uniform azimuths
-  int rays_2d = 256;          // 2D ray directions (uniform angles)
-  int plane_intervals = 4096; // table of the single-plane terms, in d/h on [0, 2]
+  int map_subdivisions = 3;    // volume-map nodes per cell edge (cell ~ h, node spacing ~ h/3)
+  int polar_rays = 16;         // 3D rays of the volume-map nodes: Gauss-Legendre in cos(theta)
+  int azimuth_rays = 32;       // ... times uniform azimuths (2D nodes use an adaptive rule)
+  int plane_intervals = 2048;  // table of the single-plane terms, in d/h on [0, 2]
 };
 
 // What the precomputation holds (for logs and benchmarks).
 struct SemiAnalyticStats {
   std::size_t cells = 0, planar_cells = 0, complex_cells = 0;
-  std::size_t map_nodes = 0;  // stored volume-map nodes
+  std::size_t map_nodes = 0;  // stored volume-map nodes (corners, rim corners, obstacles)
   std::size_t ray_nodes = 0;  // nodes whose terms needed ray casting
 };
 

@@ -47,7 +47,7 @@ double distance_to_rim(const RimEdge& e, const Vec3& p);
 struct Nearest {
   double distance = 0.0;  // signed: > 0 on the fluid side
   Vec3 normal = Vec3::Zero();
-  int face = -1;          // -1: no candidate
+  int face = -1;  // -1: no candidate
 };
 
 // Nearest face among candidates (indices into faces). Ties (the closest point on an edge shared

@@ -22,7 +22,7 @@ struct PlaneValues {
 class PlaneIntegrals {
  public:
   // intervals: table resolution on d/h in [0, 2].
-  explicit PlaneIntegrals(const RadialSet& radial, int intervals = 4096);
+  explicit PlaneIntegrals(const RadialSet& radial, int intervals = 2048);
 
   // Tabulated (4-point Lagrange); d <= 0 reads as d = 0, zero for d >= 2h.
   PlaneValues at(double d) const;

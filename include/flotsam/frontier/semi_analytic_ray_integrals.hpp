@@ -43,7 +43,7 @@ std::vector<Direction> circle_directions(std::vector<double> breaks, int per_pie
 double angle_xz(const Vec3& v);
 
 struct ControlVariates {
-  std::vector<int> planes;                // groups with x on their fluid side (d >= 0)
+  std::vector<int> planes;                 // groups with x on their fluid side (d >= 0)
   std::vector<std::pair<int, int>> pairs;  // convex wedges (both groups among planes)
 };
 

@@ -25,7 +25,7 @@ struct RimValues {
 class RimTable {
  public:
   RimTable(const RadialSet& radial, const PlaneIntegrals& plane, int n_rho = 48, int n_psi = 48,
-           int n_eta = 12, int per_piece = 12);
+           int n_eta = 8, int per_piece = 8);
 
   // Canonical-frame terms by direct quadrature (line_directions about the rim: spectral).
   RimValues quadrature(double d, double s) const;

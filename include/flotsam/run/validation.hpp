@@ -9,7 +9,9 @@
 //  - front-position: the surge front Z = x/a against T = t sqrt(2g/a) (a =
 //    validation.length_scale, the column width; Martin & Moyce 1952), the rms relative error of
 //    Z at the reference times inside validation.window [T_min, T_max]; the front comes from the
-//    scene's `front` probe.
+//    scene's `front` probe. `validate` adds a row front-change per resolution after the first:
+//    the rms relative change of the front from the previous (coarser) resolution, i.e. whether
+//    the discretisation error still falls once the error against the experiment is the model's.
 #pragma once
 #include <filesystem>
 #include <string>

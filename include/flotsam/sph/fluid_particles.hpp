@@ -19,6 +19,7 @@ struct FluidParticles {
   std::vector<std::int32_t> id;    // index at creation, kept through reordering
   // Predicted fields at the evaluation point (scratch, not reordered).
   std::vector<double> pvx, pvy, pvz, prho, p;
+  std::vector<double> inv_rho, p_over_rho2;  // 1/rho* and p*/rho*^2, scratch of the rates
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
