@@ -19,6 +19,7 @@
 #include <numbers>
 
 #include "flotsam/frontier/semi_analytic_faces.hpp"
+#include "flotsam/frontier/semi_analytic_lagrange.hpp"
 
 namespace flotsam::semi_analytic {
 EdgeTable::EdgeTable(const RadialSet& radial, double cos_angle, int n_rho, int n_psi, int n_eta,
@@ -165,18 +166,10 @@ EdgeValues EdgeTable::at(double da, double db) const {
   if (mirror) std::swap(da, db);
   // Uniform in t = tan(psi) = d_b/d_a on [0, 1]: no atan at run time.
   const double ur = std::sqrt(da * da + db * db) / d_rho_, up = da > 0.0 ? db / da / d_t_ : 0.0;
-  auto stencil = [](double u, int n, int& i0, double w[4]) {
-    i0 = std::clamp(static_cast<int>(u) - 1, 0, n - 3);
-    const double t = u - i0;
-    w[0] = -(t - 1.0) * (t - 2.0) * (t - 3.0) / 6.0;
-    w[1] = t * (t - 2.0) * (t - 3.0) / 2.0;
-    w[2] = -t * (t - 1.0) * (t - 3.0) / 2.0;
-    w[3] = t * (t - 1.0) * (t - 2.0) / 6.0;
-  };
-  int ir, ip;
-  double wr[4], wp[4];
-  stencil(ur, n_rho_, ir, wr);
-  stencil(up, n_psi_, ip, wp);
+  const Lagrange4 lr = lagrange4_stencil(ur, n_rho_), lp = lagrange4_stencil(up, n_psi_);
+  const int ir = lr.first, ip = lp.first;
+  const std::array<double, 4>& wr = lr.w;
+  const std::array<double, 4>& wp = lp.w;
   // Floats, one cache line per entry: the 16-point sum vectorises.
   alignas(64) float acc[16] = {};
   for (int a = 0; a < 4; ++a)

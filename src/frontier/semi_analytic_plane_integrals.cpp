@@ -10,6 +10,8 @@
 // error ~ 1e-10, ~1e-8 in the first intervals, where x^2 log x terms limit the smoothness.
 #include "flotsam/frontier/semi_analytic_plane_integrals.hpp"
 
+#include "flotsam/frontier/semi_analytic_lagrange.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -82,14 +84,9 @@ PlaneIntegrals::PlaneIntegrals(const RadialSet& radial, int intervals)
 PlaneValues PlaneIntegrals::at(double d) const {
   const double x = std::max(d, 0.0) / h_;
   if (x >= 2.0) return {};
-  const double u = x / step_;
-  const int i0 = std::clamp(static_cast<int>(u) - 1, 0, intervals_ - 3);
-  const double t = u - i0;  // in [0, 3] relative to node i0
-  // 4-point Lagrange weights at nodes 0, 1, 2, 3.
-  const double w0 = -(t - 1.0) * (t - 2.0) * (t - 3.0) / 6.0;
-  const double w1 = t * (t - 2.0) * (t - 3.0) / 2.0;
-  const double w2 = -t * (t - 1.0) * (t - 3.0) / 2.0;
-  const double w3 = t * (t - 1.0) * (t - 2.0) / 6.0;
+  const Lagrange4 l = lagrange4_stencil(x / step_, intervals_);
+  const int i0 = l.first;
+  const auto [w0, w1, w2, w3] = l.w;
   const PlaneValues& a = table_[i0];
   const PlaneValues& b = table_[i0 + 1];
   const PlaneValues& c = table_[i0 + 2];
@@ -101,11 +98,8 @@ PlaneValues PlaneIntegrals::at(double d) const {
 
 PlaneValues PlaneIntegrals::extended(double d) const {
   if (d >= 0.0) return at(d);
-  const double s = 0.15 * h_, t = d / s;  // nodes at t = 0, 1, 2, 3
-  const double w0 = -(t - 1.0) * (t - 2.0) * (t - 3.0) / 6.0;
-  const double w1 = t * (t - 2.0) * (t - 3.0) / 2.0;
-  const double w2 = -t * (t - 1.0) * (t - 3.0) / 2.0;
-  const double w3 = t * (t - 1.0) * (t - 2.0) / 6.0;
+  const double s = 0.15 * h_;  // nodes at d = 0, s, 2s, 3s
+  const auto [w0, w1, w2, w3] = lagrange4_weights(d / s);
   const PlaneValues a = at(0.0), b = at(s), c = at(2.0 * s), e = at(3.0 * s);
   auto mix = [&](double PlaneValues::*f) { return w0 * a.*f + w1 * b.*f + w2 * c.*f + w3 * e.*f; };
   return {mix(&PlaneValues::gamma),    mix(&PlaneValues::grad_p), mix(&PlaneValues::moment_n),

@@ -11,6 +11,7 @@
 
 #include "flotsam/frontier/semi_analytic_edge_integrals.hpp"
 #include "flotsam/frontier/semi_analytic_faces.hpp"
+#include "flotsam/frontier/semi_analytic_lagrange.hpp"
 #include "flotsam/frontier/semi_analytic_ray_integrals.hpp"
 
 namespace flotsam::semi_analytic {
@@ -96,18 +97,10 @@ RimValues RimTable::at(double d, double s) const {
   const double rho = std::hypot(d, s);
   if (rho >= 2.0 * h_) return beyond(d, s);
   const double ur = rho / d_rho_, up = std::atan2(d, s) / d_psi_;
-  auto stencil = [](double u, int n, int& i0, double w[4]) {
-    i0 = std::clamp(static_cast<int>(u) - 1, 0, n - 3);
-    const double t = u - i0;
-    w[0] = -(t - 1.0) * (t - 2.0) * (t - 3.0) / 6.0;
-    w[1] = t * (t - 2.0) * (t - 3.0) / 2.0;
-    w[2] = -t * (t - 1.0) * (t - 3.0) / 2.0;
-    w[3] = t * (t - 1.0) * (t - 2.0) / 6.0;
-  };
-  int ir, ip;
-  double wr[4], wp[4];
-  stencil(ur, n_rho_, ir, wr);
-  stencil(up, n_psi_, ip, wp);
+  const Lagrange4 lr = lagrange4_stencil(ur, n_rho_), lp = lagrange4_stencil(up, n_psi_);
+  const int ir = lr.first, ip = lp.first;
+  const std::array<double, 4>& wr = lr.w;
+  const std::array<double, 4>& wp = lp.w;
   RimValues e;
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b) {

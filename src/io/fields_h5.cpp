@@ -102,8 +102,9 @@ std::runtime_error hdf5_error(const std::filesystem::path& file, const H5::Excep
 std::string data_item(const std::string& frame, const char* set, std::size_t n, int cols,
                       const char* number_type, int precision) {
   std::ostringstream s;
-  s << "<DataItem Dimensions=\"" << n << (cols ? " " + std::to_string(cols) : "")
-    << "\" NumberType=\"" << number_type << "\" Precision=\"" << precision
+  s << "<DataItem Dimensions=\"" << n;
+  if (cols) s << ' ' << cols;
+  s << "\" NumberType=\"" << number_type << "\" Precision=\"" << precision
     << "\" Format=\"HDF\">fields.h5:/frames/" << frame << "/" << set << "</DataItem>";
   return s.str();
 }

@@ -82,7 +82,11 @@ void write_text_atomically(const std::filesystem::path& file, const std::string&
 
 namespace {
 
-std::string quoted(const std::string& s) { return "\"" + json_escape(s) + "\""; }
+std::string quoted(const std::string& s) {
+  std::string out(1, '"');
+  out.append(json_escape(s)).push_back('"');
+  return out;
+}
 
 // The keys write_summary emits itself; an `extra` entry may not reuse one, or the JSON would
 // hold the key twice and readers would silently keep only one of the values.
