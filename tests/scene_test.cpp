@@ -123,7 +123,7 @@ probes:
   - {name: H1, quantity: free-surface, at: [2.495, 0.135]}
   - {name: P1, quantity: pressure, at: [0, 0.25, 0.01]}
   - {name: F, quantity: front, direction: [2, 0, 0]}
-output: {every: 0.1, probes_every: 0.01, checkpoint_every: 0.5, fields: false}
+output: {every: 0.1, probes_every: 0.01, checkpoint_every: 0, fields: false}
 watchdog: {min_density_ratio: 0.8, max_density_ratio: 1.2, min_dt_ratio: 0.01}
 validation: {dx: [0.025, 0.0125], reference: reference/front.csv, metric: front-position,
              window: [1, 3], length_scale: 0.057}
@@ -195,7 +195,7 @@ TEST(Scene, Full3DSceneHasTheValuesWritten) {
 
   EXPECT_DOUBLE_EQ(s.output.every, 0.1);
   EXPECT_DOUBLE_EQ(s.output.probes_every, 0.01);
-  EXPECT_DOUBLE_EQ(s.output.checkpoint_every, 0.5);
+  EXPECT_DOUBLE_EQ(s.output.checkpoint_every, 0.0);
   EXPECT_FALSE(s.output.fields);
   EXPECT_DOUBLE_EQ(s.watchdog.min_density_ratio, 0.8);
   EXPECT_DOUBLE_EQ(s.watchdog.max_density_ratio, 1.2);
@@ -274,6 +274,11 @@ TEST(SceneErrors, UnknownKeyNamesTheNearestOne) {
                {"unknown key 'colour'", "valid keys here: name, dimensions", "fluid_blocks"});
   expect_error(minimal({{3, "resolution: {dx: 0.02, hoverdx: 1.3}"}}), 3, "resolution.hoverdx",
                {"did you mean 'h_over_dx'?"});
+}
+
+TEST(SceneErrors, CheckpointsAreRefusedUntilTheyExist) {
+  expect_error(minimal({}, {"output: {checkpoint_every: 0.5}"}), 7, "output.checkpoint_every",
+               {"checkpoints are not written"});
 }
 
 TEST(SceneErrors, RepeatedKey) {

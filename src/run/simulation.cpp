@@ -82,7 +82,8 @@ void Simulation::build_frontiers() {
   const Scene& scene = model_.scene;
   const int dim = scene.dimensions;
   const WallGeometry sa = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
-  const WallGeometry pw = build_wall_geometry(scene, FrontierKind::Particles);
+  model_.particle_walls = build_wall_geometry(scene, FrontierKind::Particles);
+  const WallGeometry& pw = model_.particle_walls;
   std::optional<Box> bounds;
   for (const WallGeometry* g : {&sa, &pw})
     if (!g->faces.empty()) bounds = bounds ? merged(*bounds, g->bounds()) : g->bounds();
@@ -135,7 +136,7 @@ void Simulation::build_frontiers() {
 void Simulation::build_fluid() {
   const Scene& scene = model_.scene;
   const FluidConstants& k = model_.k;
-  const WallGeometry pw = build_wall_geometry(scene, FrontierKind::Particles);
+  const WallGeometry& pw = model_.particle_walls;
   long removed = 0;
   std::int32_t next_id = 0;
   for (const FluidBlockSpec& block : scene.fluid_blocks) {

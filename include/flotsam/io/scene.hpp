@@ -88,7 +88,7 @@ struct ProbeSpec {
 struct OutputSpec {
   double every = 0.05;          // particle frames (fields.h5) every this many seconds
   double probes_every = 0.0;    // probes.csv; 0 means "as often as frames / 10"
-  double checkpoint_every = 0.0;  // accepted for the contract; checkpoints are not written yet
+  double checkpoint_every = 0.0;  // the contract's key; > 0 is refused: no checkpoints yet
   bool fields = true;           // write fields.h5 at all
 };
 

@@ -37,6 +37,7 @@ struct Model {
   Box domain;                               // particles outside stop the run
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
+  WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
