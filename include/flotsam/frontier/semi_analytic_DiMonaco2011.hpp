@@ -27,8 +27,8 @@ struct WallTerms {
   double gamma = 0.0;            // int_V' W dV (base kernel)
   Vec3 grad_p = Vec3::Zero();    // int_V' grad W dV (pressure kernel)
   Mat3 moment_p = Mat3::Zero();  // int_V' r (x) grad W dV (pressure kernel), symmetric
-  // NOTE (changed from an earlier draft): continuity is a VECTOR, sum_f (n_f . int_V'f grad W dV)
-  // n_f (base kernel), because the continuity term is the scalar 2 rho_0 continuity . (u_w - u_0).
+  // sum_f (n_f . int_V'f grad W dV) n_f (base kernel): a vector, because the continuity term is
+  // the scalar 2 rho_0 continuity . (u_w - u_0).
   Vec3 continuity = Vec3::Zero();
   Mat3 viscosity = Mat3::Zero();  // sum_f (n_f^T [int_V'f r_hat r_hat^T F dV] n_f) n_f n_f^T (base)
   double distance = 0.0;          // to the nearest wall, > 0 on the fluid side
