@@ -20,23 +20,35 @@ find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Bullet in double precision (METHOD.md section 5): Debian's *-float64 libraries, found
+# directly, because Debian's BulletConfig.cmake has a relative include path and names a
+# library that is not installed. They need BT_USE_DOUBLE_PRECISION on every file that
+# includes a Bullet header.
+find_path(BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
+foreach(lib BulletDynamics BulletCollision LinearMath)
+  find_library(BULLET_${lib}_FLOAT64 NAMES ${lib}-float64 REQUIRED)
+  list(APPEND BULLET_FLOAT64_LIBRARIES ${BULLET_${lib}_FLOAT64})
+endforeach()
 
 file(GLOB_RECURSE FLOTSAM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sph/*.cpp
   ${CMAKE_SOURCE_DIR}/src/frontier/*.cpp ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/run/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/run/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/body/*.cpp ${CMAKE_SOURCE_DIR}/src/impact/*.cpp)
 
 add_library(flotsam_lib STATIC ${FLOTSAM_SOURCES})
 set_target_properties(flotsam_lib PROPERTIES OUTPUT_NAME flotsam)
-target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(flotsam_lib PRIVATE ${HDF5_DEFINITIONS}
-  FLOTSAM_VERSION="${PROJECT_VERSION}")
+target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${BULLET_INCLUDE_DIR}
+  PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(flotsam_lib PUBLIC BT_USE_DOUBLE_PRECISION
+  PRIVATE ${HDF5_DEFINITIONS} FLOTSAM_VERSION="${PROJECT_VERSION}")
 target_compile_options(flotsam_lib PRIVATE -Wall -Wextra -Wpedantic)
 if(FLOTSAM_NATIVE)
   target_compile_options(flotsam_lib PUBLIC -march=native)
 endif()
 target_link_libraries(flotsam_lib PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE assimp::assimp yaml-cpp ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+  PRIVATE assimp::assimp yaml-cpp ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES}
+  PUBLIC ${BULLET_FLOAT64_LIBRARIES})
 
 add_executable(flotsam src/app/main.cpp)
 file(GLOB FLOTSAM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

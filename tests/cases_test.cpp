@@ -9,67 +9,13 @@
 #include <sstream>
 #include <string>
 
+#include "case_runner.hpp"
 #include "flotsam/io/fields_reader.hpp"
 #include "flotsam/io/scene.hpp"
 #include "flotsam/run/validation.hpp"
 
 using namespace flotsam;
-namespace fs = std::filesystem;
-
-namespace {
-
-const fs::path kSource = FLOTSAM_SOURCE_DIR;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("flotsam-cases-" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-// Runs the flotsam binary; returns its exit code, with stderr captured in *err.
-int run_flotsam(const std::string& args, std::string* err = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "flotsam-cases-stderr.txt";
-  const std::string cmd = std::string(FLOTSAM_BINARY) + " " + args + " 2> " + log.string();
-  const int status = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs a case with overrides into dir and scores it with the case's own metric.
-std::vector<MetricValue> run_case(const std::string& name, const std::vector<std::string>& sets,
-                                  const fs::path& dir) {
-  const fs::path scene = kSource / "cases" / name / "scene.yaml";
-  std::string args = "run " + scene.string() + " -o " + dir.string() + " --quiet";
-  std::vector<Override> overrides;
-  for (const std::string& s : sets) {
-    args += " --set " + s;
-    overrides.push_back(parse_override(s));
-  }
-  std::string err;
-  EXPECT_EQ(run_flotsam(args, &err), 0) << err;
-  return evaluate_metric(load_scene(scene, overrides), dir);
-}
-
-double metric(const std::vector<MetricValue>& values, const std::string& name) {
-  for (const MetricValue& v : values)
-    if (v.metric == name) return v.error;
-  ADD_FAILURE() << "no metric " << name;
-  return 1e9;
-}
-
-}  // namespace
+using namespace flotsam::testing_cases;
 
 // Still water (DESIGN.md / issue tolerance): the pressure of particles deeper than 2h within
 // 3% rms of rho g (H - z) (relative to rho g H) and no particle faster than 0.02 sqrt(g H), at

@@ -366,12 +366,106 @@ TEST(SceneErrors, BadWordListsTheChoices) {
                "probes.0.quantity", {"free-surface, pressure, velocity, front"});
 }
 
-TEST(SceneErrors, BodiesAreNotSupportedYet) {
-  expect_error(minimal({}, {"bodies:", "  - {name: cube, mesh: cube.obj}"}), 7, "bodies",
-               {"rigid bodies are not supported by this version of flotsam yet; remove 'bodies'"});
-  expect_error(minimal({}, {"impact: {model: bullet}"}), 7, "impact", {"remove 'impact'"});
-  expect_error(minimal({{3, "resolution: {dx: 0.02, body_dx_ratio: 1.6}"}}), 3,
-               "resolution.body_dx_ratio", {"rigid bodies"});
+// A scene with bodies: the mesh file must exist, so these tests write one.
+std::string with_bodies(const TempFolder& folder, const std::vector<std::string>& lines) {
+  folder.write("cube.obj", "v 0 0 0\n");  // parsing checks that the file exists, not its content
+  std::string text = minimal({}, {"bodies:"});
+  for (const auto& line : lines) text += line + "\n";
+  return text;
+}
+
+Scene parse_in(const TempFolder& folder, const std::string& text) {
+  return parse_scene(text, folder.path() / "scene.yaml");
+}
+
+TEST(SceneBodies, DynamicAndKinematicBodiesAreRead) {
+  TempFolder folder;
+  const Scene s = parse_in(
+      folder, with_bodies(folder, {
+                  "  - {name: cube, mesh: cube.obj, mass: 0.0625, position: [0.1, 0.1, 0.12],",
+                  "     orientation: {axis: [1, 0, 0], angle: 10}, velocity: [0, 0, -1],",
+                  "     inertia: [1e-5, 2e-5, 3e-5], free: [z, rx]}",
+                  "  - name: gate",
+                  "    mesh: cube.obj",
+                  "    motion: kinematic",
+                  "    script: {velocity_table: [[0, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0.11, 0, 0, 0]]}",
+              }) + "impact: {model: none}\noutput: {bodies_every: 0.01}\n");
+  ASSERT_EQ(s.bodies.size(), 2u);
+  const BodySpec& cube = s.bodies[0];
+  EXPECT_EQ(cube.name, "cube");
+  EXPECT_EQ(cube.mesh, folder.path() / "cube.obj");
+  EXPECT_EQ(cube.motion, BodyMotion::Dynamic);
+  EXPECT_DOUBLE_EQ(*cube.mass, 0.0625);
+  EXPECT_TRUE(cube.position->isApprox(Vec3(0.1, 0.1, 0.12)));
+  EXPECT_TRUE(cube.velocity.isApprox(Vec3(0, 0, -1)));
+  EXPECT_DOUBLE_EQ((*cube.inertia)(2, 2), 3e-5);
+  EXPECT_EQ(cube.linear_free, Vec3(0, 0, 1));
+  EXPECT_EQ(cube.angular_free, Vec3(1, 0, 0));
+  const BodySpec& gate = s.bodies[1];
+  EXPECT_EQ(gate.motion, BodyMotion::Kinematic);
+  ASSERT_TRUE(gate.script);
+  ASSERT_EQ(gate.script->velocity_table.size(), 2u);
+  EXPECT_DOUBLE_EQ(gate.script->velocity_table[1][3], 0.11);
+  EXPECT_EQ(gate.linear_free, Vec3::Ones());  // unused by a kinematic body, left at its default
+  EXPECT_DOUBLE_EQ(s.output.bodies_every, 0.01);
+  EXPECT_EQ(s.impact.model, ImpactModel::None);
+  EXPECT_DOUBLE_EQ(s.resolution.body_dx_ratio, 2.0);  // the paper's default
+}
+
+TEST(SceneBodies, TwoDimensionalBodiesMoveInTheirPlane) {
+  TempFolder folder;
+  std::string text = with_bodies(folder, {"  - {name: wedge, mesh: cube.obj, mass: 94, inertia: 4.5}"});
+  text.replace(text.find("dimensions: 3"), 13, "dimensions: 2");
+  text.replace(text.find("[0.5, 0.5, 0.5]"), 15, "[0.5, 0.5]");
+  text.replace(text.find("[0, 0, 0]"), 9, "[0, 0]");
+  const Scene s = parse_in(folder, text);
+  ASSERT_EQ(s.bodies.size(), 1u);
+  EXPECT_EQ(s.bodies[0].linear_free, Vec3(1, 0, 1));
+  EXPECT_EQ(s.bodies[0].angular_free, Vec3(0, 1, 0));
+  EXPECT_DOUBLE_EQ((*s.bodies[0].inertia)(1, 1), 4.5);
+}
+
+TEST(SceneErrors, BodiesAreChecked) {
+  TempFolder folder;
+  const auto check = [&](const std::vector<std::string>& lines, const std::string& key,
+                         const std::string& part) {
+    const std::string text = with_bodies(folder, lines);
+    try {
+      parse_in(folder, text);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().key, key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  check({"  - {name: cube, mesh: cube.obj}"}, "bodies.0", "needs 'mass'");
+  check({"  - {name: cube, mass: 1}"}, "bodies.0", "needs 'mesh'");
+  check({"  - {name: cube, mesh: nothing.obj, mass: 1}"}, "bodies.0.mesh", "does not exist");
+  check({"  - {name: cube, mesh: cube.obj, mass: 1, density: 500}"}, "bodies.0.density",
+        "either mass or density");
+  check({"  - {name: cube, mesh: cube.obj, mass: 1, motion: floating}"}, "bodies.0.motion",
+        "dynamic, kinematic");
+  check({"  - {name: cube, mesh: cube.obj, mass: 1, free: [z, q]}"}, "bodies.0.free.1",
+        "'q' is not a motion");
+  check({"  - {name: gate, mesh: cube.obj, motion: kinematic}"}, "bodies.0", "needs a 'script'");
+  check({"  - {name: gate, mesh: cube.obj, motion: kinematic, mass: 2,",
+         "     script: {keyframes: [[0, 0, 0, 0, 1, 0, 0, 0]]}}"},
+        "bodies.0.mass", "moves by its script only");
+  check({"  - {name: cube, mesh: cube.obj, mass: 1, script: {keyframes: [[0, 0, 0, 0, 1, 0, 0, 0]]}}"},
+        "bodies.0.script", "motion: kinematic");
+  check({"  - {name: gate, mesh: cube.obj, motion: kinematic, script: {velocity_table: [[0, 1]]}}"},
+        "bodies.0.script.velocity_table.0", "7 numbers");
+  check({"  - {name: a, mesh: cube.obj, mass: 1}", "  - {name: a, mesh: cube.obj, mass: 1}"},
+        "bodies.1.name", "used twice");
+  check({"  - {name: cube, mesh: cube.obj, mass: 1, inertia: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]}"},
+        "bodies.0.inertia", "symmetric");
+}
+
+TEST(SceneErrors, ImpactModelsNotYetBuiltAreRefused) {
+  expect_error(minimal({}, {"impact: {model: bullet}"}), 7, "impact.model",
+               {"not simulated by this version", "impact.model: none"});
+  expect_error(minimal({{3, "resolution: {dx: 0.02, body_dx_ratio: 20}"}}), 3,
+               "resolution.body_dx_ratio", {"[0.5, 8]"});
 }
 
 TEST(SceneErrors, FrontiersAndBlocksNeedOneShape) {
@@ -489,7 +583,7 @@ TEST(SceneOverrides, ErrorsNameTheOption) {
   check({"gravity.x", "1"}, "gravity.x", {"by index"});
   check({"time.end.value", "1"}, "time.end.value", {"single value"});
   check({"gravity", "[0, 0"}, "gravity", {"not valid YAML"});
-  check({"bodies.0.mass", "0.1"}, "bodies.0.mass", {"rigid bodies are not supported"});
+  check({"bodies.0.mass", "0.1"}, "bodies.0", {"out of range", "no items"});
   check({"probes.0.name", "a"}, "probes.0", {"out of range", "no items"});
   check({"output.every", ""}, "output.every", {"no value"});
   check({"watchdog.min_dt_ratio", "2"}, "watchdog.min_dt_ratio", {"(0, 1)"});

@@ -31,7 +31,10 @@ int check(const std::string& file, const std::vector<std::string>& sets) {
             << "  " << scene.dimensions << "D, dx = " << m.k.dx << " m, h = " << m.k.h
             << " m, c = " << m.k.c << " m/s\n"
             << "  fluid particles: " << sim.particle_count() << "\n"
-            << "  wall particles: " << sim.state().solids.size() << "\n"
+            << "  wall particles: "
+            << sim.state().solids.size() - m.bodies.particles.size() << "\n"
+            << "  bodies: " << m.bodies.bodies.size() << " (" << m.bodies.particles.size()
+            << " body particles)\n"
             << "  frontiers: " << scene.frontiers.size() << ", probes: " << scene.probes.size()
             << "\n"
             << "  first dt = " << dt << " s, about "

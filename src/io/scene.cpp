@@ -10,6 +10,7 @@
 #include <iterator>
 #include <map>
 
+#include "flotsam/io/scene_bodies.hpp"
 #include "flotsam/io/scene_override.hpp"
 #include "flotsam/io/scene_reader.hpp"
 #include "flotsam/io/scene_shapes.hpp"
@@ -25,22 +26,6 @@ struct Context {
   int dimensions = 3;
   std::filesystem::path folder;  // relative paths start here
 };
-
-// Keys of the design that belong to rigid bodies, which this version does not simulate yet:
-// refusing them says so, where ignoring them would run a different scene than the one written.
-void reject_bodies(const Field& root) {
-  for (const char* key : {"bodies", "impact"})
-    if (root[key].exists())
-      root[key].fail("rigid bodies are not supported by this version of flotsam yet; remove '" +
-                     std::string(key) + "'");
-}
-
-void reject_body_key(const Field& section, const std::string& key) {
-  if (section[key].exists())
-    section[key].fail("'" + key +
-                      "' is for rigid bodies, which this version of flotsam does not "
-                      "support yet; remove it");
-}
 
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
@@ -68,8 +53,7 @@ FluidSpec read_fluid(const Field& f) {
 }
 
 ResolutionSpec read_resolution(const Field& f) {
-  reject_body_key(f, "body_dx_ratio");
-  f.expect_map({"dx", "h_over_dx"});
+  f.expect_map({"dx", "h_over_dx", "body_dx_ratio"});
   ResolutionSpec spec;
   if (!f["dx"].exists())
     f["dx"].fail("resolution.dx is required: the fluid particle spacing in metres");
@@ -79,6 +63,12 @@ ResolutionSpec read_resolution(const Field& f) {
     if (!(spec.h_over_dx >= 1.0 && spec.h_over_dx <= 2.5))
       h.fail("h_over_dx must be in [1, 2.5], not " + scene_yaml::show(spec.h_over_dx) +
              "; the paper uses 1.3");
+  }
+  if (const Field r = f["body_dx_ratio"]; r.exists()) {
+    spec.body_dx_ratio = r.number();
+    if (!(spec.body_dx_ratio >= 0.5 && spec.body_dx_ratio <= 8.0))
+      r.fail("body_dx_ratio (dx / dx_s) must be in [0.5, 8], not " +
+             scene_yaml::show(spec.body_dx_ratio) + "; the paper uses 2");
   }
   return spec;
 }
@@ -189,11 +179,11 @@ std::vector<ProbeSpec> read_probes(const Field& f, const Context& ctx) {
 }
 
 OutputSpec read_output(const Field& f) {
-  reject_body_key(f, "bodies_every");
-  f.expect_map({"every", "probes_every", "checkpoint_every", "fields"});
+  f.expect_map({"every", "probes_every", "bodies_every", "checkpoint_every", "fields"});
   OutputSpec spec;
   spec.every = f["every"].positive_or(spec.every);
   spec.probes_every = f["probes_every"].non_negative_or(spec.probes_every);
+  spec.bodies_every = f["bodies_every"].non_negative_or(spec.bodies_every);
   spec.checkpoint_every = f["checkpoint_every"].non_negative_or(spec.checkpoint_every);
   // A key that is read but not acted on would let a user believe the run is restartable.
   if (spec.checkpoint_every > 0.0)
@@ -220,7 +210,8 @@ WatchdogSpec read_watchdog(const Field& f) {
 }
 
 ValidationSpec read_validation(const Field& f, const Context& ctx) {
-  f.expect_map({"dx", "reference", "metric", "window", "length_scale"});
+  f.expect_map({"dx", "reference", "metric", "window", "length_scale", "body", "column",
+                "time_scale", "value_scale", "probe"});
   ValidationSpec spec;
   if (f["dx"].items().empty())
     f["dx"].fail("validation.dx is required: the list of resolutions to run, e.g. [0.02, 0.01]");
@@ -230,6 +221,11 @@ ValidationSpec read_validation(const Field& f, const Context& ctx) {
   if (f["metric"].exists()) spec.metric = f["metric"].text();
   if (f["window"].exists()) spec.window = f["window"].numbers();
   spec.length_scale = f["length_scale"].positive_or(spec.length_scale);
+  if (f["body"].exists()) spec.body = f["body"].text();
+  if (f["column"].exists()) spec.column = f["column"].text();
+  spec.time_scale = f["time_scale"].positive_or(spec.time_scale);
+  if (f["value_scale"].exists()) spec.value_scale = f["value_scale"].number();
+  if (f["probe"].exists()) spec.probe = f["probe"].text();
   return spec;
 }
 
@@ -241,9 +237,9 @@ int read_dimensions(const Field& f) {
 }
 
 Scene read_scene(const Field& root, const std::filesystem::path& file) {
-  reject_bodies(root);
   root.expect_map({"name", "dimensions", "gravity", "fluid", "resolution", "time", "domain",
-                   "frontiers", "fluid_blocks", "probes", "output", "watchdog", "validation"});
+                   "frontiers", "fluid_blocks", "bodies", "impact", "probes", "output",
+                   "watchdog", "validation"});
   Scene scene;
   scene.file = file;
   scene.name = root["name"].exists() ? root["name"].text() : file.stem().string();
@@ -264,6 +260,8 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
     root["fluid_blocks"].fail(
         "a scene needs at least one fluid block, e.g. fluid_blocks: "
         "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
+  scene.bodies = scene_yaml::read_bodies(root["bodies"], ctx.dimensions, ctx.folder);
+  scene.impact = scene_yaml::read_impact(root["impact"]);
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);
   scene.watchdog = read_watchdog(root["watchdog"]);

@@ -56,9 +56,6 @@ YAML::Node parse_value(const Override& o, const std::string& label) {
 OverriddenPath apply_one(YAML::Node root, const Override& o) {
   const std::string label = "--set " + o.key;
   const std::vector<std::string> parts = split_key(o.key, label);
-  if (parts[0] == "bodies" || parts[0] == "impact")
-    fail(label, o.key,
-         "rigid bodies are not supported by this version of flotsam yet; remove this override");
   const YAML::Node value = parse_value(o, label);
 
   YAML::Node here = root;  // rebound with reset(): plain assignment would overwrite the tree

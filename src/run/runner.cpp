@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "flotsam/io/bodies_csv.hpp"
 #include "flotsam/io/fields_h5.hpp"
 #include "flotsam/io/probes_csv.hpp"
 #include "flotsam/io/progress.hpp"
@@ -64,6 +65,25 @@ void write_probes(ProbesWriter& writer, const Simulation& sim) {
     for (const ProbeValue& v : measure_probe(probe, ctx)) writer.write(s.t, probe.name, v.quantity, v.value);
 }
 
+// One row per body: its state at t and the fluid's load on it (eq. 7-8). No contact model yet,
+// so the contact force is 0.
+void write_bodies(BodiesWriter& writer, const Simulation& sim) {
+  const State& s = sim.state();
+  const std::vector<BodyModel>& bodies = sim.model().bodies.bodies;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const BodyKinematics& k = s.body_kinematics[i];
+    BodyRow row;
+    row.body = bodies[i].name;
+    row.centre = k.centre;
+    row.rotation = Eigen::Quaterniond(k.rotation).normalized();
+    row.velocity = k.velocity;
+    row.angular_velocity = k.angular_velocity;
+    row.fluid_force = s.body_loads[i].force;
+    row.fluid_moment = s.body_loads[i].moment;
+    writer.write(s.t, row);
+  }
+}
+
 // Output times on a fixed grid t_start + k * every, robust to rounding.
 struct Schedule {
   double start, every;
@@ -101,7 +121,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   }
   const Model& model = sim->model();
   sum.n_fluid = sim->particle_count();
-  sum.n_wall_particles = static_cast<long>(sim->state().solids.size());
+  sum.n_body_particles = static_cast<long>(model.bodies.particles.size());
+  sum.n_wall_particles = static_cast<long>(sim->state().solids.size()) - sum.n_body_particles;
+  sum.n_bodies = static_cast<int>(model.bodies.bodies.size());
   sum.stages = model.stages;
   sum.stages.push_back("output");
   write_summary(summary_file, sum);
@@ -121,6 +143,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       scene.output.probes_every > 0 ? scene.output.probes_every : scene.output.every / 10.0;
   Schedule frame_times{scene.time.start, scene.output.every};
   Schedule probe_times{scene.time.start, probe_every};
+  std::optional<BodiesWriter> bodies;
+  if (!model.bodies.bodies.empty()) bodies.emplace(options.out_dir / "bodies.csv");
+  Schedule body_times{scene.time.start,
+                      scene.output.bodies_every > 0 ? scene.output.bodies_every : probe_every};
   Progress progress(scene.time.start, scene.time.end, !options.quiet);
   std::map<std::string, double> output_seconds;
 
@@ -129,6 +155,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     const double t = sim->state().t;
     if (fields && frame_times.due(t)) write_frame(*fields, *sim), frame_times.advance(t);
     if (probes && probe_times.due(t)) write_probes(*probes, *sim), probe_times.advance(t);
+    if (bodies && body_times.due(t)) write_bodies(*bodies, *sim), body_times.advance(t);
     output_seconds["output"] +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -158,6 +185,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.extra["dt_first"] = sim->state().dt_first;
   sum.extra["sound_speed"] = model.k.c;
   sum.extra["h"] = model.k.h;
+  if (!model.bodies.bodies.empty()) {
+    sum.extra["body_dx"] = scene.body_dx();
+    sum.extra["capped_body_accelerations"] = static_cast<double>(sim->state().capped_accelerations);
+  }
   write_summary(summary_file, sum);
   std::ostringstream end;
   end << (sum.status == "ok" ? "done" : "STOPPED (unstable)") << ": t = " << sum.t_end << " s, "

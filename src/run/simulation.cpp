@@ -66,16 +66,160 @@ Simulation::Simulation(const Scene& scene) {
   state_.t = scene.time.start;
 
   build_frontiers();
+  build_bodies();
   build_fluid();
-  model_.stages.insert(model_.stages.begin(), "neighbour-grid");
-  model_.stages.push_back("fluid-rates");
-  if (model_.walls) model_.stages.push_back("semi-analytic-frontiers");
-  model_.stages.insert(model_.stages.end(), {"integrate", "watchdog"});
+  // The stages built, in step order (DESIGN.md "One step"): only what the scene needs.
+  const bool bodies = !model_.bodies.bodies.empty();
+  std::vector<std::string>& st = model_.stages;
+  st.push_back("neighbour-grid");
+  if (bodies) st.insert(st.end(), {"rigid-step-bullet", "body-particles"});
+  if (bodies) st.push_back("body-pressure");
+  else if (state_.solids.size() > 0) st.push_back("particle-wall-pressure");
+  st.push_back("fluid-rates");
+  if (model_.walls) st.push_back("semi-analytic-frontiers");
+  if (bodies) st.push_back("body-loads");
+  st.insert(st.end(), {"integrate", "watchdog"});
 
+  if (bodies) sort_solids();
   sort_particles();
   predict(0.0);
   evaluate_rates();
   state_.stage_seconds.clear();
+}
+
+void Simulation::build_bodies() {
+  const Scene& scene = model_.scene;
+  if (scene.bodies.empty()) return;
+  const FluidConstants& k = model_.k;
+  // Every frontier, of both kinds, for the overlap check.
+  WallGeometry all_walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
+  for (const WallFace& f : model_.particle_walls.faces) all_walls.faces.push_back(f);
+  // Body particles reach 2h under the surface: every fluid particle in the support of a
+  // surface particle then sees a full solid (METHOD.md section 3).
+  model_.bodies = flotsam::build_bodies(scene, all_walls, 2.0 * k.h);
+  model_.acceleration_cap = 10.0 * k.g.norm();
+  const BodySetup& setup = model_.bodies;
+  const BodyParticleModel& pm = setup.particles;
+
+  state_.world = std::make_unique<RigidWorld>(k.g);
+  for (const BodyModel& b : setup.bodies) {
+    RigidBodySpec spec;
+    spec.name = b.name;
+    spec.kinematic = b.kinematic;
+    spec.mass = b.mass;
+    spec.centre = b.centre;
+    spec.inertia = b.inertia;
+    spec.velocity = b.velocity;
+    spec.angular_velocity = b.angular_velocity;
+    spec.linear_factor = b.linear_free;
+    spec.angular_factor = b.angular_free;
+    state_.world->add_body(spec);
+    BodyKinematics kin;
+    kin.centre = b.centre;
+    kin.velocity = b.velocity;
+    kin.angular_velocity = b.angular_velocity;
+    if (b.script) {
+      const ScriptedMotion m = b.script->at(state_.t);
+      kin.centre = m.pose.centre;
+      kin.rotation = m.pose.rotation.toRotationMatrix();
+      kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
+      kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
+    }
+    state_.body_kinematics.push_back(kin);
+    state_.bullet_states.push_back(state_.world->state(static_cast<int>(&b - setup.bodies.data())));
+    std::ostringstream note;
+    note << "body '" << b.name << "': " << (b.kinematic ? "kinematic" : "dynamic") << ", "
+         << b.count << " body particles (" << b.surface_count << " on the surface), dx_s = "
+         << scene.body_dx() << " m";
+    if (!b.kinematic)
+      note << ", mass " << b.mass << (k.dim == 2 ? " kg/m" : " kg") << ", volume " << b.volume
+           << (k.dim == 2 ? " m2" : " m3");
+    model_.setup_notes.push_back(note.str());
+  }
+  state_.body_loads.assign(setup.bodies.size(), BodyLoad{});
+  for (std::size_t m = 0; m < pm.size(); ++m) {
+    const BodyModel& b = setup.bodies[pm.body[m]];
+    state_.solids.push_back(b.centre + pm.offset[m], pm.normal[m], pm.volume, 1, pm.body[m],
+                            static_cast<std::int32_t>(m));
+  }
+  state_.capped_accelerations +=
+      place_body_particles(pm, state_.body_kinematics, model_.acceleration_cap, state_.solids);
+  std::ostringstream cap;
+  cap << "body-particle accelerations a_s in eq. (14) are capped at 10 |g| = "
+      << model_.acceleration_cap << " m/s2 (SPHERA's guard against impact spikes)";
+  model_.setup_notes.push_back(cap.str());
+}
+
+void Simulation::advance_bodies(double dt) {
+  RigidWorld& world = *state_.world;
+  const std::vector<BodyModel>& bodies = model_.bodies.bodies;
+  const double t_next = state_.t + dt;
+  const bool first = state_.steps == 0;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const int id = static_cast<int>(i);
+    if (bodies[i].script) {
+      const ScriptedMotion m = bodies[i].script->at(t_next);
+      world.set_kinematic_target(id, {m.pose.centre, m.pose.rotation, m.velocity,
+                                      m.angular_velocity});
+      BodyKinematics& kin = state_.body_kinematics[i];
+      kin.centre = m.pose.centre;
+      kin.rotation = m.pose.rotation.toRotationMatrix();
+      kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
+      kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
+    } else {
+      const BodyLoad& load = state_.body_loads[i];
+      // The first step is a half kick (Bullet adds the whole m g, so take half of it back),
+      // which puts Bullet's velocities at half steps: a leap-frog, second order.
+      if (first)
+        world.set_load(id, 0.5 * load.force - 0.5 * bodies[i].mass * model_.k.g,
+                       0.5 * load.moment);
+      else
+        world.set_load(id, load.force, load.moment);
+    }
+  }
+  world.step(dt);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i].script) continue;
+    const RigidBodyState now = world.state(static_cast<int>(i));
+    RigidBodyState& before = state_.bullet_states[i];
+    const double kick = first ? 0.5 * dt : dt;
+    BodyKinematics& kin = state_.body_kinematics[i];
+    kin.acceleration = (now.velocity - before.velocity) / kick;
+    kin.angular_acceleration = (now.angular_velocity - before.angular_velocity) / kick;
+    kin.centre = now.centre;
+    kin.rotation = now.rotation.toRotationMatrix();
+    kin.velocity = now.velocity + 0.5 * dt * kin.acceleration;
+    kin.angular_velocity = now.angular_velocity + 0.5 * dt * kin.angular_acceleration;
+    before = now;
+    if (!(kin.centre.allFinite() && kin.velocity.allFinite() && kin.angular_velocity.allFinite())) {
+      std::ostringstream s;
+      s << "body '" << bodies[i].name << "' reached a non-finite state at t = " << t_next
+        << " s (step " << state_.steps << "); the fluid force on it was "
+        << where_text(state_.body_loads[i].force)
+        << " N. Lower time.cfl, or refine resolution.dx";
+      throw UnstableRun(s.str());
+    }
+  }
+}
+
+void Simulation::sort_solids() {
+  SolidParticles& s = state_.solids;
+  std::vector<std::uint32_t>& order = state_.order;
+  const long outside = state_.solid_grid.sort(s.x.data(), s.y.data(), s.z.data(), s.size(), order);
+  if (outside >= 0) {
+    const Vec3 p(s.x[outside], s.y[outside], s.z[outside]);
+    std::ostringstream m;
+    if (s.body[outside] >= 0) {
+      m << "body '" << model_.bodies.bodies[s.body[outside]].name
+        << "' left the domain: its particle reached " << where_text(p) << " at t = " << state_.t
+        << " s (step " << state_.steps << "); the domain is " << where_text(model_.domain.min)
+        << " - " << where_text(model_.domain.max) << ". Enlarge 'domain' if it really goes there";
+      throw UnstableRun(m.str());
+    }
+    m << "a wall particle at " << where_text(p) << " lies outside the domain: enlarge 'domain'";
+    throw InputError(SourceLocation{model_.scene.file.string(), 0, 0, "domain"}, m.str());
+  }
+  s.permute(order);
 }
 
 void Simulation::build_frontiers() {
@@ -127,7 +271,6 @@ void Simulation::build_frontiers() {
                                        state_.solids.z[outside]}) +
                            " lies outside the domain: enlarge 'domain'");
     state_.solids.permute(order);
-    model_.stages.push_back("particle-wall-pressure");
     model_.setup_notes.push_back("particle frontiers: " + std::to_string(state_.solids.size()) +
                                  " wall particles");
   }
@@ -137,7 +280,7 @@ void Simulation::build_fluid() {
   const Scene& scene = model_.scene;
   const FluidConstants& k = model_.k;
   const WallGeometry& pw = model_.particle_walls;
-  long removed = 0;
+  long removed = 0, displaced = 0;
   std::int32_t next_id = 0;
   for (const FluidBlockSpec& block : scene.fluid_blocks) {
     std::vector<Vec3> points;
@@ -156,6 +299,12 @@ void Simulation::build_fluid() {
       WallTerms t;
       if (model_.walls && model_.walls->terms(p, t)) inside = t.distance > 0.25 * k.dx;
       if (inside && !pw.faces.empty()) inside = nearest_wall(pw, p).distance > 0.25 * k.dx;
+      // METHOD.md section 3: fluid inside a body or nearer its surface than dx/2 goes (a
+      // particle exactly dx/2 away, as on a lattice aligned with a face, stays).
+      for (const BodyModel& b : model_.bodies.bodies) {
+        if (!inside) break;
+        if (body_excludes(b, p, (0.5 - 1e-6) * k.dx, k.dim)) inside = false, ++displaced;
+      }
       if (inside) kept.push_back(p);
     }
     removed += static_cast<long>(points.size() - kept.size());
@@ -173,9 +322,12 @@ void Simulation::build_fluid() {
       state_.fluid.push_back(p, block.velocity, k.rho_ref + pressure / (k.c * k.c), next_id++);
     }
   }
-  if (removed > 0)
-    model_.setup_notes.push_back(std::to_string(removed) +
+  if (removed > displaced)
+    model_.setup_notes.push_back(std::to_string(removed - displaced) +
                                  " fluid particles removed: inside or too close to a frontier");
+  if (displaced > 0)
+    model_.setup_notes.push_back(std::to_string(displaced) +
+                                 " fluid particles removed: inside or too close to a body");
 }
 
 void Simulation::sort_particles() {
@@ -212,8 +364,9 @@ void Simulation::predict(double half_dt) {
 }
 
 void Simulation::evaluate_rates() {
+  const bool bodies = !model_.bodies.bodies.empty();
   if (state_.solids.size() > 0) {
-    StageTimer timer{state_.stage_seconds, "particle-wall-pressure"};
+    StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
   }
   {
@@ -229,6 +382,11 @@ void Simulation::evaluate_rates() {
     StageTimer timer{state_.stage_seconds, "semi-analytic-frontiers"};
     add_semi_analytic_terms(model_.k, state_.fluid, *model_.walls, state_.diagnostics);
   }
+  if (bodies) {
+    StageTimer timer{state_.stage_seconds, "body-loads"};
+    state_.body_loads =
+        body_loads(model_.k, model_.bodies.particles, state_.body_kinematics, state_.solids);
+  }
 }
 
 double Simulation::next_dt() const {
@@ -240,6 +398,11 @@ double Simulation::next_dt() const {
     u2 = std::max(u2, f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i]);
     a2 = std::max(a2, f.ax[i] * f.ax[i] + f.ay[i] * f.ay[i] + f.az[i] * f.az[i]);
   }
+  // A body moving faster than the fluid around it (a wedge at first contact) bounds dt too.
+  const SolidParticles& s = state_.solids;
+  if (state_.world)
+    for (std::size_t j = 0; j < s.size(); ++j)
+      u2 = std::max(u2, s.vx[j] * s.vx[j] + s.vy[j] * s.vy[j] + s.vz[j] * s.vz[j]);
   const FluidConstants& k = model_.k;
   // METHOD.md section 1: the paper's CFL is defined on 2h (SPHERA's definition).
   const double acoustic = model_.scene.time.cfl * 2.0 * k.h / (k.c + std::sqrt(u2));
@@ -271,6 +434,19 @@ void Simulation::step() {
       f.rho[i] += half * f.drho[i];
       f.x[i] += dt * f.vx[i], f.y[i] += dt * f.vy[i], f.z[i] += dt * f.vz[i];
     }
+  }
+  if (state_.world) {
+    {
+      StageTimer timer{state_.stage_seconds, "rigid-step-bullet"};
+      advance_bodies(dt);
+    }
+    StageTimer timer{state_.stage_seconds, "body-particles"};
+    state_.capped_accelerations += place_body_particles(
+        model_.bodies.particles, state_.body_kinematics, model_.acceleration_cap, state_.solids);
+    const double t = state_.t;
+    state_.t += dt;  // for the message, should a body leave the domain
+    sort_solids();
+    state_.t = t;
   }
   state_.t += dt;
   sort_particles();

@@ -9,55 +9,12 @@
 #include <sstream>
 
 #include "flotsam/io/fields_reader.hpp"
+#include "flotsam/run/body_metrics.hpp"
 #include "flotsam/run/plots.hpp"
+#include "flotsam/run/series.hpp"
 
 namespace flotsam {
 namespace {
-
-using Series = std::vector<std::pair<double, double>>;
-
-// Two numeric columns, separated by spaces, tabs or commas; lines that do not start with two
-// numbers (headers, citations) are skipped.
-Series read_two_columns(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read the reference file " + file.string());
-  Series out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    double a, b;
-    if (s >> a >> b) out.emplace_back(a, b);
-  }
-  if (out.empty()) throw InputError("the reference file " + file.string() + " holds no data");
-  return out;
-}
-
-// probes.csv rows of one probe quantity, in time order.
-Series read_probe(const std::filesystem::path& file, const std::string& quantity) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("no probes.csv in " + file.parent_path().string());
-  Series out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    if (cells.size() == 4 && cells[2] == quantity) out.emplace_back(std::stod(cells[0]), std::stod(cells[3]));
-  }
-  return out;
-}
-
-double interpolate(const Series& s, double t) {
-  if (s.empty()) return 0.0;
-  if (t <= s.front().first) return s.front().second;
-  if (t >= s.back().first) return s.back().second;
-  auto it = std::lower_bound(s.begin(), s.end(), std::make_pair(t, -1e300));
-  const auto& [t1, v1] = *it;
-  const auto& [t0, v0] = *(it - 1);
-  return v0 + (v1 - v0) * (t - t0) / (t1 - t0);
-}
 
 const ValidationSpec& spec_of(const Scene& scene) {
   if (!scene.validation)
@@ -125,9 +82,13 @@ std::vector<MetricValue> evaluate_metric(const Scene& scene, const std::filesyst
   const ValidationSpec& v = spec_of(scene);
   if (v.metric == "hydrostatic-pressure") return hydrostatic(scene, dir);
   if (v.metric == "front-position") return front_position(scene, dir);
+  if (v.metric == "body-series") return body_series_metric(scene, dir);
+  if (v.metric == "floating-equilibrium") return floating_equilibrium_metric(scene, dir);
+  if (v.metric == "body-peak-loads") return body_peak_loads_metric(scene, dir);
   throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.metric"},
                    "unknown metric '" + v.metric +
-                       "'; flotsam knows hydrostatic-pressure and front-position");
+                       "'; flotsam knows hydrostatic-pressure, front-position, body-series, "
+                       "floating-equilibrium and body-peak-loads");
 }
 
 bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
@@ -146,6 +107,7 @@ bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
                       {{"flotsam", sim, "lines lw 2"},
                        {"experiment", experiment, "points pt 7 ps 1.2"}});
   }
+  if (v.metric == "body-series") return plot_body_series(scene, dir);
   if (v.metric == "hydrostatic-pressure") {
     const LoadedFrame first = load_frame(dir / "fields.h5", 0), last = load_frame(dir / "fields.h5", -1);
     double height = -1e300;

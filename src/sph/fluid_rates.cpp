@@ -219,8 +219,10 @@ void compute_solid_pressures(const FluidConstants& k, const FluidParticles& f,
         den += weight;
       }
     }
-    // Shepard normalisation only with enough fluid around, as SPHERA (sum W V > 1e-3).
-    s.p[j] = den > 1e-3 ? num / den : num;
+    // Shepard normalisation only with enough fluid around, as SPHERA (sum W V > 1e-3). No
+    // tension: a free-slip solid pushes on the water but never pulls it (SPHERA's minimum
+    // limiter); a negative p_s would draw fluid into a gate lifting off the floor.
+    s.p[j] = std::max(0.0, den > 1e-3 ? num / den : num);
   }
 }
 

@@ -3,7 +3,7 @@
 namespace flotsam {
 
 void SolidParticles::push_back(const Vec3& pos, const Vec3& normal_into_solid, double vol,
-                               std::int8_t k, std::int32_t b) {
+                               std::int8_t k, std::int32_t b, std::int32_t source_index) {
   x.push_back(pos.x()), y.push_back(pos.y()), z.push_back(pos.z());
   for (auto* a : {&vx, &vy, &vz, &ax, &ay, &az, &p}) a->push_back(0.0);
   nx.push_back(normal_into_solid.x()), ny.push_back(normal_into_solid.y());
@@ -11,6 +11,7 @@ void SolidParticles::push_back(const Vec3& pos, const Vec3& normal_into_solid, d
   volume.push_back(vol);
   kind.push_back(k);
   body.push_back(b);
+  source.push_back(source_index);
 }
 
 namespace {
@@ -27,6 +28,7 @@ void SolidParticles::permute(const std::vector<std::uint32_t>& order) {
     gather(*a, order);
   gather(kind, order);
   gather(body, order);
+  gather(source, order);
 }
 
 }  // namespace flotsam

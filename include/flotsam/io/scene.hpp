@@ -3,6 +3,7 @@
 // 2D scenes live in the x-z plane: a point given as [x, z] is stored as (x, 0, z); a point given
 // as [x, y, z] in 2D keeps y = 0. Paths are absolute here (resolved against the scene's folder).
 #pragma once
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -44,6 +45,7 @@ struct FluidSpec {
 struct ResolutionSpec {
   double dx = 0.0;           // fluid lattice spacing [m]
   double h_over_dx = 1.3;    // smoothing length h = h_over_dx * dx (paper: 1.3)
+  double body_dx_ratio = 2.0;  // dx / dx_s: body particles are this much finer (paper: 2)
 };
 
 struct TimeSpec {
@@ -75,6 +77,46 @@ struct FluidBlockSpec {
   SourceLocation where;
 };
 
+enum class BodyMotion { Dynamic, Kinematic };
+enum class ImpactModel { None, BoundaryForce, Bullet };
+
+// A kinematic body's script (METHOD.md section 5): a piecewise-linear velocity table, rows
+// t, vx, vy, vz, wx, wy, wz (the paper's gate), or position keyframes, rows
+// t, x, y, z, qw, qx, qy, qz (the centre and the turn from the set-up attitude).
+struct ScriptSpec {
+  std::vector<std::array<double, 7>> velocity_table;
+  std::vector<std::array<double, 8>> keyframes;
+  SourceLocation where;
+};
+
+// A rigid body: a closed mesh, placed like a frontier (its centroid at `position`). Mass
+// properties come from the mesh (uniform density) unless the scene gives them; in 2D they are
+// per metre of length. Kinematic bodies follow their script and need no mass.
+struct BodySpec {
+  std::string name;
+  std::filesystem::path mesh;
+  BodyMotion motion = BodyMotion::Dynamic;
+  std::optional<Vec3> position;
+  Orientation orientation;
+  double scale = 1.0;
+  std::optional<double> mass;      // kg (2D: kg/m)
+  std::optional<double> density;   // kg/m3, instead of mass
+  std::optional<Mat3> inertia;     // about the centre of mass, world axes at set-up
+  Vec3 velocity = Vec3::Zero();          // initial, of the centre of mass
+  Vec3 angular_velocity = Vec3::Zero();  // initial, rad/s
+  // Which motions are free: linear x, y, z and angular x, y, z (2D: x, z and ry only).
+  Vec3 linear_free = Vec3::Ones();
+  Vec3 angular_free = Vec3::Ones();
+  std::optional<ScriptSpec> script;  // kinematic bodies only
+  SourceLocation where;
+};
+
+struct ImpactSpec {
+  ImpactModel model = ImpactModel::None;
+  double restitution = 1.0;  // for model: bullet
+  double friction = 0.0;
+};
+
 struct ProbeSpec {
   std::string name;
   ProbeQuantity quantity = ProbeQuantity::Pressure;
@@ -89,6 +131,7 @@ struct OutputSpec {
   double every = 0.05;          // particle frames (fields.h5) every this many seconds
   double probes_every = 0.0;    // probes.csv; 0 means "as often as frames / 10"
   double checkpoint_every = 0.0;  // the contract's key; > 0 is refused: no checkpoints yet
+  double bodies_every = 0.0;    // bodies.csv; 0 means "as often as probes"
   bool fields = true;           // write fields.h5 at all
 };
 
@@ -105,6 +148,13 @@ struct ValidationSpec {
   std::string metric;                 // e.g. "hydrostatic-pressure", "front-position"
   std::vector<double> window;         // metric-specific, e.g. [T_min, T_max] for the front
   double length_scale = 0.0;          // e.g. column width a for the Martin & Moyce scaling
+  // Body metrics (bodies.csv): which body and column, and how the reference's units map to
+  // the run's (time in s = time_scale x reference time; value = value_scale x reference value).
+  std::string body;
+  std::string column;
+  double time_scale = 1.0;
+  double value_scale = 1.0;
+  std::string probe;                  // a free-surface probe the metric reads (floating bodies)
 };
 
 struct Scene {
@@ -118,12 +168,15 @@ struct Scene {
   std::optional<Box> domain;   // particles outside it stop the run; default: frontiers' box + 4h
   std::vector<FrontierSpec> frontiers;
   std::vector<FluidBlockSpec> fluid_blocks;
+  std::vector<BodySpec> bodies;
+  ImpactSpec impact;
   std::vector<ProbeSpec> probes;
   OutputSpec output;
   WatchdogSpec watchdog;
   std::optional<ValidationSpec> validation;
 
   double h() const { return resolution.h_over_dx * resolution.dx; }
+  double body_dx() const { return resolution.dx / resolution.body_dx_ratio; }
 };
 
 // A --set KEY=VALUE override: KEY is a dotted path into the scene, list items by index.

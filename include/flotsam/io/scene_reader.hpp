@@ -47,6 +47,7 @@ class Field {
   // Given with a value; exists() is true also for a key written with no value ("bodies:").
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
   bool exists() const { return node_.IsDefined(); }
+  bool is_list() const { return node_.IsSequence(); }
   const std::string& key() const { return key_; }
   // The last part of the key ("kind" for "frontiers.0.kind").
   std::string name() const;

@@ -13,14 +13,26 @@
 //      frontier terms;
 //   6. second half kick with the new rates; equation of state;
 //   7. watchdog (NaN, density range, domain, walls).
+// With rigid bodies (METHOD.md sections 3 and 5), after the drift: the fluid's force and moment
+// of the last evaluation go to Bullet, which advances every dynamic body by exactly dt
+// (kinematic bodies take their scripted pose at t + dt); the body particles follow (eq. 9-10)
+// and are sorted into the solid grid; the rates then give their pressures (eq. 14), the fluid
+// terms (eq. 12-13) and the new loads (eq. 7-8).
+// Bullet's semi-implicit Euler is a leap-frog whose velocities live at half steps; the first step
+// gives the body half a kick so that they do, and the velocity the fluid sees (and bodies.csv
+// reports) is carried to the step's end: v(t) = v_bullet + dt/2 a.
 // Stages a scene does not need are not built: the list is in Model::stages.
 #pragma once
 #include <chrono>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "flotsam/body/body_setup.hpp"
+#include "flotsam/body/free_slip_Adami2012.hpp"
+#include "flotsam/body/rigid_world.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/io/scene.hpp"
@@ -38,13 +50,15 @@ struct Model {
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
+  BodySetup bodies;                         // rigid bodies and their body particles (may be none)
+  double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
 
 struct State {
   FluidParticles fluid;
-  SolidParticles solids;   // wall particles (kind: particles frontiers)
+  SolidParticles solids;   // wall particles (kind: particles frontiers), then body particles
   NeighbourGrid grid;      // fluid particles
   NeighbourGrid solid_grid;
   RateDiagnostics diagnostics;
@@ -52,6 +66,12 @@ struct State {
   double dt = 0.0;         // of the last step
   double dt_first = 0.0;
   long steps = 0;
+  // Rigid bodies (empty without them).
+  std::unique_ptr<RigidWorld> world;
+  std::vector<BodyKinematics> body_kinematics;  // at t, what the body particles follow
+  std::vector<BodyLoad> body_loads;             // from the fluid, at t (eq. 7-8)
+  std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
+  long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
   std::vector<std::uint32_t> order;
@@ -78,6 +98,9 @@ class Simulation {
  private:
   void build_fluid();
   void build_frontiers();
+  void build_bodies();
+  void advance_bodies(double dt);
+  void sort_solids();
   void sort_particles();
   void predict(double half_dt);
   void evaluate_rates();

@@ -77,7 +77,8 @@ void add_semi_analytic_terms(const FluidConstants& k, FluidParticles& f,
 
 // The pressure p_s of every solid particle from its fluid neighbours, eq. (14), free slip:
 // p_s = sum_a [p_a + rho_a ((g - a_s).n_s)((x_s - x_a).n_s)] W_as V_a / sum_a W_as V_a over
-// the fluid particles that see it ((x_s - x_a).n_s > 0); 0 when no fluid is near.
+// the fluid particles that see it ((x_s - x_a).n_s > 0); 0 when no fluid is near, and never
+// below 0 (a solid does not pull on the water).
 void compute_solid_pressures(const FluidConstants& k, const FluidParticles& f,
                              const NeighbourGrid& grid, SolidParticles& s);
 

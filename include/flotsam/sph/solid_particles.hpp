@@ -1,6 +1,7 @@
 // Solid particles that the fluid sees through the free-slip coupling of the paper (eq. 12-14,
 // Adami et al. 2012 adapted by Amicarelli et al.): wall particles of `kind: particles`
-// frontiers now, body particles later. Flat arrays, like FluidParticles.
+// frontiers and body particles of rigid bodies. Flat arrays, like FluidParticles, kept in cell
+// order by the solid neighbour grid.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -18,10 +19,11 @@ struct SolidParticles {
   std::vector<double> p;           // pressure p_s of eq. (14), recomputed every step
   std::vector<std::int8_t> kind;   // 1 body particle, 2 wall particle (fields.h5 codes)
   std::vector<std::int32_t> body;  // body index, -1 for walls
+  std::vector<std::int32_t> source;  // body particles: index m in BodyParticleModel; -1 walls
 
   std::size_t size() const { return x.size(); }
   void push_back(const Vec3& pos, const Vec3& normal_into_solid, double vol, std::int8_t k,
-                 std::int32_t b);
+                 std::int32_t b, std::int32_t source_index = -1);
   // Reorders every array so that new index k holds old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
 };

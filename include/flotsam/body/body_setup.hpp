@@ -1,0 +1,63 @@
+// What set-up makes of the scene's rigid bodies (part of the constant Model): each body's mesh
+// in world coordinates, its mass properties (one source for SPH and Bullet, METHOD.md section
+// 5) and its body particles in the body frame (METHOD.md section 3).
+//
+// Body particles are kept flat over all bodies, indexed m in set-up order; body b owns
+// [first, first + count). Offsets are taken from the set-up centre of mass, so that a body
+// whose state is (centre c, rotation R from the set-up attitude) has its particle m at
+// c + R offset[m] (eq. 9).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flotsam/body/kinematic_script.hpp"
+#include "flotsam/frontier/wall_geometry.hpp"
+#include "flotsam/geometry/triangle_mesh.hpp"
+#include "flotsam/io/scene.hpp"
+
+namespace flotsam {
+
+struct BodyModel {
+  std::string name;
+  bool kinematic = false;
+  TriangleMesh mesh;              // world coordinates at set-up, closed, outward
+  std::vector<Segment> outline;   // 2D: the mesh's y = 0 cross-section
+  double volume = 0.0;            // m3 (2D: m2, per metre of length)
+  double mass = 0.0;              // kg (2D: kg/m); 0 for kinematic bodies
+  Vec3 centre = Vec3::Zero();     // centre of mass at set-up
+  Mat3 inertia = Mat3::Zero();    // about the centre, world axes at set-up
+  Vec3 linear_free = Vec3::Ones(), angular_free = Vec3::Ones();
+  Vec3 velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();  // initial
+  std::optional<KinematicScript> script;
+  std::uint32_t first = 0, count = 0;  // its body particles
+  std::uint32_t surface_count = 0;
+};
+
+struct BodyParticleModel {
+  double volume = 0.0;                  // V_s = dx_s^d
+  std::vector<Vec3> offset;             // x_s - x_CM at set-up
+  std::vector<Vec3> normal;             // n_s at set-up, into the solid (interior: its proxy's)
+  std::vector<Vec3> surface_offset;     // the surface point it carries - x_CM (interior: proxy's)
+  std::vector<double> area;             // A_s (0 for interior particles)
+  std::vector<std::int32_t> proxy;      // the surface particle m whose normal/acceleration it uses
+  std::vector<std::int32_t> body;
+  std::size_t size() const { return offset.size(); }
+};
+
+struct BodySetup {
+  std::vector<BodyModel> bodies;
+  BodyParticleModel particles;
+};
+
+// Imports, checks and samples every body of the scene. `walls` are all the scene's frontiers
+// (of both kinds) for the overlap check. Throws InputError naming the body (and the frontier or
+// the other body it overlaps).
+BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double depth);
+
+// True when p lies inside the body or nearer its surface than `margin` (set-up: the fluid
+// particles a body displaces).
+bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim);
+
+}  // namespace flotsam

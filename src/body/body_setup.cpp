@@ -1,0 +1,153 @@
+#include "flotsam/body/body_setup.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "flotsam/body/body_particles.hpp"
+#include "flotsam/geometry/mass_properties.hpp"
+#include "flotsam/geometry/mesh_import.hpp"
+
+namespace flotsam {
+namespace {
+
+std::string point_text(const Vec3& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+bool inside_bounds(const Box& b, const Vec3& p, double margin, int dim) {
+  for (int k = 0; k < 3; ++k) {
+    if (dim == 2 && k == 1) continue;
+    if (p[k] < b.min[k] - margin || p[k] > b.max[k] + margin) return false;
+  }
+  return true;
+}
+
+double distance_to_surface(const BodyModel& body, const Vec3& p, int dim) {
+  double best = std::numeric_limits<double>::infinity();
+  if (dim == 2) {
+    for (const Segment& s : body.outline)
+      best = std::min(best, (closest_point_on_segment(p, s.a, s.b) - p).norm());
+  } else {
+    for (int t = 0; t < static_cast<int>(body.mesh.triangles.size()); ++t)
+      best = std::min(best, (closest_point_on_triangle(p, body.mesh.corner(t, 0),
+                                                       body.mesh.corner(t, 1),
+                                                       body.mesh.corner(t, 2)) -
+                             p)
+                                .norm());
+  }
+  return best;
+}
+
+bool body_contains(const BodyModel& body, const Vec3& p, int dim) {
+  return dim == 2 ? contains_2d(body.outline, p) : contains(body.mesh, p);
+}
+
+// Mass properties: the mesh's (uniform density) unless the scene gives mass, density or inertia.
+void set_mass_properties(const BodySpec& spec, int dim, BodyModel& b) {
+  const VolumeProperties v = dim == 2 ? area_properties(b.outline) : volume_properties(b.mesh);
+  if (!(v.volume > 0.0))
+    throw InputError(spec.where, "body '" + spec.name + "': its mesh " + spec.mesh.string() +
+                                     " encloses no volume" +
+                                     (dim == 2 ? " at y = 0 (a 2D body is the mesh's cross-section "
+                                                 "at y = 0: the prism must cross that plane)"
+                                               : ""));
+  b.volume = v.volume;
+  b.centre = v.centroid;
+  if (dim == 2) b.centre.y() = 0.0;
+  if (b.kinematic) return;
+  const double density = spec.density ? *spec.density : *spec.mass / v.volume;
+  b.mass = density * v.volume;
+  b.inertia = spec.inertia ? *spec.inertia : Mat3(density * v.inertia);
+}
+
+void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySetup& setup) {
+  const int dim = scene.dimensions;
+  const BodyParticleModel& m = setup.particles;
+  for (const BodyModel& b : setup.bodies) {
+    for (std::uint32_t i = b.first; i < b.first + b.count; ++i) {
+      const Vec3 p = b.centre + m.offset[i];
+      if (!walls.faces.empty()) {
+        const WallDistance d = nearest_wall(walls, p);
+        if (d.distance < 0.0) {
+          const int f = walls.faces[d.face].frontier;
+          throw InputError(scene.bodies[&b - setup.bodies.data()].where,
+                           "body '" + b.name + "' starts inside frontier '" +
+                               scene.frontiers[f].name + "': its particle at " + point_text(p) +
+                               " is " + std::to_string(-d.distance) +
+                               " m behind that frontier's surface; move the body into the fluid "
+                               "region (its position is its centre of mass)");
+        }
+      }
+      for (const BodyModel& other : setup.bodies) {
+        if (&other == &b || !inside_bounds(other.mesh.bounds(), p, 0.0, dim)) continue;
+        if (body_contains(other, p, dim))
+          throw InputError(scene.bodies[&b - setup.bodies.data()].where,
+                           "body '" + b.name + "' starts inside body '" + other.name +
+                               "' (its particle at " + point_text(p) +
+                               " is inside it); move one of them");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim) {
+  if (!inside_bounds(body.mesh.bounds(), p, margin, dim)) return false;
+  return body_contains(body, p, dim) || distance_to_surface(body, p, dim) < margin;
+}
+
+BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double depth) {
+  const int dim = scene.dimensions;
+  const double dx_s = scene.body_dx();
+  BodySetup setup;
+  BodyParticleModel& all = setup.particles;
+  all.volume = std::pow(dx_s, dim);
+  for (const BodySpec& spec : scene.bodies) {
+    BodyModel b;
+    b.name = spec.name;
+    b.kinematic = spec.motion == BodyMotion::Kinematic;
+    b.mesh = import_checked_mesh(spec.mesh, spec.where, /*allow_open=*/false);
+    place_mesh(b.mesh, spec.scale, spec.orientation, spec.position);
+    if (dim == 2) b.outline = cross_section_y0(b.mesh);
+    set_mass_properties(spec, dim, b);
+    b.linear_free = spec.linear_free;
+    b.angular_free = spec.angular_free;
+    b.velocity = spec.velocity;
+    b.angular_velocity = spec.angular_velocity;
+    if (spec.script) {
+      const ScriptSpec& s = *spec.script;
+      b.script = s.keyframes.empty()
+                     ? KinematicScript::velocity_table(s.velocity_table, scene.time.start,
+                                                       RigidPose{b.centre, Eigen::Quaterniond::Identity()}, s.where)
+                     : KinematicScript::keyframes(s.keyframes, s.where);
+    }
+    BodyParticleSet set;
+    try {
+      set = sample_body(b.mesh, dx_s, depth, dim);
+    } catch (const InputError& e) {
+      throw InputError(spec.where, "body '" + spec.name + "': " + e.what());
+    }
+    b.first = static_cast<std::uint32_t>(all.size());
+    b.count = static_cast<std::uint32_t>(set.size());
+    b.surface_count = static_cast<std::uint32_t>(set.surface_count());
+    const auto body_index = static_cast<std::int32_t>(setup.bodies.size());
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      all.offset.push_back(set.position[i] - b.centre);
+      all.normal.push_back(set.normal[i]);
+      all.surface_offset.push_back(set.surface_point[i] - b.centre);
+      all.area.push_back(set.area[i]);
+      all.proxy.push_back(static_cast<std::int32_t>(b.first) + set.proxy[i]);
+      all.body.push_back(body_index);
+    }
+    setup.bodies.push_back(std::move(b));
+  }
+  check_overlaps(scene, walls, setup);
+  return setup;
+}
+
+}  // namespace flotsam

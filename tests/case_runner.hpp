@@ -1,0 +1,74 @@
+// Running the flotsam binary on the shipped cases, as a user would, for the case tests.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flotsam/io/scene.hpp"
+#include "flotsam/run/validation.hpp"
+
+namespace flotsam::testing_cases {
+
+namespace fs = std::filesystem;
+
+inline const fs::path kSource = FLOTSAM_SOURCE_DIR;
+
+inline fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("flotsam-cases-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// Runs the flotsam binary; returns its exit code, with stderr captured in *err.
+inline int run_flotsam(const std::string& args, std::string* err = nullptr) {
+  const fs::path log = fs::temp_directory_path() / "flotsam-cases-stderr.txt";
+  const std::string cmd = std::string(FLOTSAM_BINARY) + " " + args + " 2> " + log.string();
+  const int status = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a case with overrides into dir and scores it with the case's own metric (when it has
+// one).
+inline std::vector<MetricValue> run_case(const std::string& name,
+                                         const std::vector<std::string>& sets,
+                                         const fs::path& dir) {
+  const fs::path scene = kSource / "cases" / name / "scene.yaml";
+  std::string args = "run " + scene.string() + " -o " + dir.string() + " --quiet";
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) {
+    args += " --set " + s;
+    overrides.push_back(parse_override(s));
+  }
+  std::string err;
+  EXPECT_EQ(run_flotsam(args, &err), 0) << err;
+  const Scene loaded = load_scene(scene, overrides);
+  if (!loaded.validation) return {};
+  return evaluate_metric(loaded, dir);
+}
+
+inline double metric(const std::vector<MetricValue>& values, const std::string& name) {
+  for (const MetricValue& v : values)
+    if (v.metric == name) return v.error;
+  ADD_FAILURE() << "no metric " << name;
+  return 1e9;
+}
+
+}  // namespace flotsam::testing_cases
