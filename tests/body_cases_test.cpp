@@ -57,6 +57,46 @@ TEST(BodyCases, DISABLED_LightSquareGetsThePotentialFlowAddedMass) {
   EXPECT_NEAR(a0, expected, 0.2 * expected);
 }
 
+// Runs a scene of tests/data into dir; fails the test when the run fails.
+void run_test_scene(const std::string& name, const fs::path& dir) {
+  std::string err;
+  ASSERT_EQ(run_flotsam("run " + (kSource / "tests/data" / name).string() + " -o " +
+                            dir.string() + " --quiet",
+                        &err),
+            0)
+      << err;
+}
+
+// Where the water must move with the body, the coupling must move it: a piston accelerating a
+// water column at a = 2 m/s2 carries rho (g + a) H W = 708.6 N/m. The weakly compressible column
+// rings about that value with the period 4H/c = 0.06 s; averaged over two periods (t = 0.03 to
+// 0.15 s) the force is expected within 2% (half the dynamic part rho a H W = 120 N/m would be 8%).
+TEST(BodyCases, PistonCarriesTheWaterColumn) {
+  const fs::path dir = fresh_dir("piston");
+  run_test_scene("piston-2d.yaml", dir);
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& [t, fz] : read_body_column(dir / "bodies.csv", "piston", "fz_fluid"))
+    if (t >= 0.03 && t < 0.15) sum += fz, ++n;
+  ASSERT_GT(n, 20);
+  const double expected = -1000.0 * (9.81 + 2.0) * 0.3 * 0.2;
+  EXPECT_NEAR(sum / n, expected, 0.02 * std::abs(expected));
+}
+
+// Free slip: a disc spinning at 2 rad/s (rim speed 0.1 m/s) drags no water and feels no torque.
+// Bounds: the torque a no-slip disc would feel at this Reynolds number is of order
+// 4 pi mu_art R^2 w ~ 0.05 N m/m; the free-slip torque must stay below a tenth of it.
+TEST(BodyCases, SpinningDiscLeavesTheWaterStill) {
+  const fs::path dir = fresh_dir("disc");
+  run_test_scene("spinning-disc-2d.yaml", dir);
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& [t, my] : read_body_column(dir / "bodies.csv", "disc", "my_fluid"))
+    if (t > 0.05) sum += my, ++n;
+  ASSERT_GT(n, 20);
+  EXPECT_LT(std::abs(sum / n), 0.005);
+}
+
 // Floating face-up is unstable for a cube of relative density 0.5 (metacentric height < 0): at
 // the end the cube must have rolled at least 30 deg away from face-up, with its centre on the
 // waterline within one dx (half submerged).

@@ -101,6 +101,11 @@ bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim)
   return body_contains(body, p, dim) || distance_to_surface(body, p, dim) < margin;
 }
 
+double depth_inside(const BodyModel& body, const Vec3& p, int dim) {
+  if (!inside_bounds(body.mesh.bounds(), p, 0.0, dim) || !body_contains(body, p, dim)) return 0.0;
+  return distance_to_surface(body, p, dim);
+}
+
 BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double depth) {
   const int dim = scene.dimensions;
   const double dx_s = scene.body_dx();

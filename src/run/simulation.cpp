@@ -500,6 +500,23 @@ void Simulation::check_state() const {
                             std::to_string(hi) + "] kg/m3",
            "Raise fluid.bulk_modulus (a stiffer fluid compresses less) or lower time.cfl; the "
            "range is watchdog.min_density_ratio / max_density_ratio.");
+  // A fluid particle deeper than one spacing inside a body went through its surface. Tested in
+  // each body's set-up frame, where its mesh is.
+  const std::vector<BodyModel>& bodies = model_.bodies.bodies;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const BodyKinematics& kin = state_.body_kinematics[b];
+    long inside = -1;
+#pragma omp parallel for schedule(static) if (n > 8192) reduction(max : inside)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 p = bodies[b].centre + kin.rotation.transpose() * (f.position(i) - kin.centre);
+      if (depth_inside(bodies[b], p, model_.k.dim) > model_.k.dx)
+        inside = std::max(inside, static_cast<long>(i));
+    }
+    if (inside >= 0)
+      report(inside, "a fluid particle went through body '" + bodies[b].name + "'",
+             "Lower time.cfl or refine resolution.dx (the body needs several fluid spacings "
+             "across).");
+  }
   if (bad_wall >= 0)
     report(bad_wall, "a particle went through a semi-analytic frontier (" +
                          std::to_string(state_.diagnostics.wall_distance[bad_wall]) +

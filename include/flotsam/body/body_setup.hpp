@@ -60,4 +60,8 @@ BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double dep
 // particles a body displaces).
 bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim);
 
+// How deep p (in the body's set-up frame) lies inside the body: its distance to the surface when
+// inside, 0 outside (the watchdog: a fluid particle deep inside a body went through it).
+double depth_inside(const BodyModel& body, const Vec3& p, int dim);
+
 }  // namespace flotsam
