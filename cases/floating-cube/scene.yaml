@@ -6,7 +6,7 @@ name: floating-cube
 dimensions: 3
 gravity: [0, 0, -9.81]
 fluid: {density: 1000, sound_speed: 15.0, artificial_viscosity: 0.1, density_diffusion: 0.1}
-resolution: {dx: 0.005, h_over_dx: 1.3, body_dx_ratio: 2}
+resolution: {dx: 0.01, h_over_dx: 1.3, body_dx_ratio: 2}   # 0.005 stops at t = 0.37 s (README)
 time: {end: 3.0, cfl: 0.1}
 frontiers:
   - {name: tank, box: {min: [0, 0, 0], max: [0.2, 0.2, 0.2]}}

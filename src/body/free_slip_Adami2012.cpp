@@ -1,5 +1,9 @@
 #include "flotsam/body/free_slip_Adami2012.hpp"
 
+#include <array>
+#include <cmath>
+#include <limits>
+
 namespace flotsam {
 
 long place_body_particles(const BodyParticleModel& model, const std::vector<BodyKinematics>& kin,
@@ -52,6 +56,57 @@ std::vector<BodyLoad> body_loads(const FluidConstants& k, const BodyParticleMode
     load.moment += r_surface.cross(force);                // eq. (8)
   }
   return loads;
+}
+
+void add_body_safety_reaction(const FluidConstants& k, const BodyParticleModel& model,
+                              const std::vector<BodyKinematics>& kin, const SolidParticles& s,
+                              const NeighbourGrid& solid_grid, const NeighbourGrid& fluid_grid,
+                              FluidParticles& f, std::vector<BodyLoad>& loads) {
+  const std::size_t n = f.size();
+  const double support2 = 4.0 * k.h * k.h, reach = 0.25 * k.dx;
+  std::vector<Vec3> reaction(n, Vec3::Zero());
+  std::vector<std::int32_t> pushed_by(n, -1);  // the surface particle that pushed, or -1
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<NeighbourGrid::Range, 9> rows;
+    const Vec3 x = f.position(i);
+    const int nr = solid_grid.neighbour_rows(fluid_grid.cell_of_sorted(i), rows);
+    double best = std::numeric_limits<double>::infinity();
+    std::int32_t nearest = -1;
+    for (int r = 0; r < nr; ++r)
+      for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j) {
+        const std::int32_t m = s.source[j];
+        if (m < 0 || model.area[m] == 0.0) continue;
+        const Vec3 surface = kin[model.body[m]].centre +
+                             kin[model.body[m]].rotation * model.surface_offset[m];
+        const double d2 = (surface - x).squaredNorm();
+        if (d2 < best && d2 < support2) best = d2, nearest = static_cast<std::int32_t>(j);
+      }
+    if (nearest < 0) continue;
+    const std::int32_t m = s.source[nearest];
+    const Vec3 n_s(s.nx[nearest], s.ny[nearest], s.nz[nearest]);  // into the solid
+    const Vec3 surface =
+        kin[model.body[m]].centre + kin[model.body[m]].rotation * model.surface_offset[m];
+    const double distance = (surface - x).dot(n_s);  // > 0 on the fluid side
+    const Vec3 relative = Vec3(f.pvx[i], f.pvy[i], f.pvz[i]) -
+                          Vec3(s.vx[nearest], s.vy[nearest], s.vz[nearest]);
+    if (distance >= reach || relative.dot(n_s) <= 0.0) continue;
+    const double arg = std::max((k.h + distance - reach) / k.h, 0.1);
+    reaction[i] = (k.c * k.c * std::log(arg) / k.h) * n_s;  // ln < 0: along -n_s, out of the body
+    pushed_by[i] = nearest;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pushed_by[i] < 0) continue;
+    f.ax[i] += reaction[i].x();
+    f.ay[i] += reaction[i].y();
+    f.az[i] += reaction[i].z();
+    // The body takes the opposite push, at the fluid particle's place.
+    const std::int32_t m = s.source[pushed_by[i]];
+    const BodyKinematics& b = kin[model.body[m]];
+    const Vec3 force = -k.mass * reaction[i];
+    loads[model.body[m]].force += force;
+    loads[model.body[m]].moment += (f.position(i) - b.centre).cross(force);
+  }
 }
 
 }  // namespace flotsam

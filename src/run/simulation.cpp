@@ -386,6 +386,9 @@ void Simulation::evaluate_rates() {
     StageTimer timer{state_.stage_seconds, "body-loads"};
     state_.body_loads =
         body_loads(model_.k, model_.bodies.particles, state_.body_kinematics, state_.solids);
+    add_body_safety_reaction(model_.k, model_.bodies.particles, state_.body_kinematics,
+                             state_.solids, state_.solid_grid, state_.grid, state_.fluid,
+                             state_.body_loads);
   }
 }
 

@@ -10,7 +10,9 @@
 
 #include "flotsam/body/body_setup.hpp"
 #include "flotsam/core/types.hpp"
+#include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
+#include "flotsam/sph/neighbour_grid.hpp"
 #include "flotsam/sph/solid_particles.hpp"
 
 namespace flotsam {
@@ -44,5 +46,16 @@ long place_body_particles(const BodyParticleModel& model, const std::vector<Body
 std::vector<BodyLoad> body_loads(const FluidConstants& k, const BodyParticleModel& model,
                                  const std::vector<BodyKinematics>& kin,
                                  const SolidParticles& solids);
+
+// SPHERA's elastic safety reaction (as at semi-analytic walls), at body surfaces: a fluid
+// particle closer than dx/4 to a body's surface and still approaching it is pushed back along
+// the surface normal with -c^2 ln((h + d - dx/4)/h)/h, and the body takes the opposite force and
+// its moment. It never acts in a resolved flow; near a free surface, where the pressures that keep
+// fluid out of a body vanish, it keeps a particle from slipping into a body's edge. d is measured
+// to the surface point of the nearest surface particle within the support.
+void add_body_safety_reaction(const FluidConstants& k, const BodyParticleModel& model,
+                              const std::vector<BodyKinematics>& kin, const SolidParticles& solids,
+                              const NeighbourGrid& solid_grid, const NeighbourGrid& fluid_grid,
+                              FluidParticles& fluid, std::vector<BodyLoad>& loads);
 
 }  // namespace flotsam
