@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -57,7 +58,11 @@ Cloud make_cloud(int dim, int n, double jitter, unsigned seed) {
 void set_random_fields(Cloud& c, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t i = 0; i < c.f.size(); ++i) {
+  // In the order of creation, so that each particle's fields do not depend on the order the
+  // grid sorts particles into.
+  std::vector<std::size_t> by_id(c.f.size());
+  for (std::size_t i = 0; i < c.f.size(); ++i) by_id[c.f.id[i]] = i;
+  for (std::size_t i : by_id) {
     c.f.pvx[i] = u(rng), c.f.pvz[i] = u(rng);
     c.f.pvy[i] = c.k.dim == 3 ? u(rng) : 0.0;
     c.f.prho[i] = c.k.rho_ref * (1.0 + 0.01 * u(rng));
@@ -155,7 +160,12 @@ TEST(FluidRates, GoldenValues) {
   Cloud c = make_cloud(2, 10, 0.15, 42);
   set_random_fields(c, 43);
   compute_fluid_rates(c.k, c.f, c.grid, {});
-  const std::size_t probe[] = {0, 37, 55, 99};
+  // Particles by id (their index at creation), so that the values do not depend on the order
+  // the grid sorts particles into.
+  const std::int32_t probe_id[] = {0, 37, 55, 99};
+  std::size_t probe[4];
+  for (int n = 0; n < 4; ++n)
+    probe[n] = std::find(c.f.id.begin(), c.f.id.end(), probe_id[n]) - c.f.id.begin();
   if (std::getenv("FLOTSAM_PRINT_GOLDEN")) {  // regenerates fluid_rates_golden.inc
     for (std::size_t i : probe)
       std::printf("{%.17g, %.17g, %.17g},\n", c.f.ax[i], c.f.az[i], c.f.drho[i]);
@@ -166,6 +176,7 @@ TEST(FluidRates, GoldenValues) {
   };
   for (int n = 0; n < 4; ++n) {
     const std::size_t i = probe[n];
+    ASSERT_LT(i, c.f.size());
     EXPECT_NEAR(c.f.ax[i], expected[n][0], 1e-9 * (1 + std::abs(expected[n][0])));
     EXPECT_NEAR(c.f.az[i], expected[n][1], 1e-9 * (1 + std::abs(expected[n][1])));
     EXPECT_NEAR(c.f.drho[i], expected[n][2], 1e-9 * (1 + std::abs(expected[n][2])));

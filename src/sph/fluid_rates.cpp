@@ -1,8 +1,12 @@
 #include "flotsam/sph/fluid_rates.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace flotsam {
 namespace {
@@ -22,27 +26,155 @@ inline double elastic_reaction(const FluidConstants& k, double distance) {
   return -k.c * k.c * std::log(arg) / k.h;
 }
 
+// The pairs of one particle that lie inside the support, gathered from the candidate rows
+// before any kernel arithmetic (DESIGN.md step 5, "why two passes"). The candidate pass is a
+// few operations per candidate with no branch that depends on the data, so that the 70% of
+// candidates outside the support cost little and mispredict nothing; the pair pass then runs
+// over a dense list that the compiler vectorises (gathers of the neighbour's fields, the kernel
+// polynomial as a select). A particle with more pairs than kChunk flushes the chunk and goes on.
+constexpr int kChunk = 256;
+struct PairChunk {
+  // + 8: whole vectors are stored past the count, and square roots taken in blocks of 8.
+  alignas(64) double dx[kChunk + 8];
+  alignas(64) double dy[kChunk + 8];
+  alignas(64) double dz[kChunk + 8];
+  alignas(64) double r2[kChunk + 8];
+  alignas(64) double r[kChunk + 8];
+  alignas(64) std::uint32_t j[kChunk + 8];
+  int n = 0;
+};
+
+// out[t] = sqrt(in[t]) for t < n rounded up to 8, on 64-byte aligned arrays. std::sqrt may set
+// errno (GCC assumes so without -fno-math-errno), and a loop that calls it does not vectorise;
+// the packed square root is exact (IEEE) like std::sqrt, so results do not change. AVX rather
+// than AVX-512: GCC 12's _mm512_sqrt_pd trips -Wmaybe-uninitialized.
+inline void sqrt_blocks(const double* in, double* out, int n) {
+#if defined(__AVX__)
+  for (int t = 0; t < n; t += 4) _mm256_store_pd(out + t, _mm256_sqrt_pd(_mm256_load_pd(in + t)));
+#elif defined(__SSE2__)
+  for (int t = 0; t < n; t += 2) _mm_store_pd(out + t, _mm_sqrt_pd(_mm_load_pd(in + t)));
+#else
+  for (int t = 0; t < n; ++t) out[t] = std::sqrt(in[t]);
+#endif
+}
+
+// The candidate pass: appends to c the candidates j in [first, last) inside the support
+// (r2_min <= r2 < support2), in order, and returns where it stopped: at `last`, or earlier once
+// c holds more than kChunk - kLanes pairs. With AVX-512, 8 candidates at a time, the pairs
+// packed by a compress (no branch on the data); otherwise a scalar loop that stores every
+// candidate and advances the count by the test, also without a branch.
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+constexpr int kLanes = 8;
+template <int Dim>
+std::uint32_t collect_pairs(const double* x, const double* y, const double* z, double xi, double yi,
+                            double zi, double support2, double r2_min, std::uint32_t first,
+                            std::uint32_t last, PairChunk& c) {
+  const __m512d vxi = _mm512_set1_pd(xi), vyi = _mm512_set1_pd(yi), vzi = _mm512_set1_pd(zi);
+  const __m512d vs2 = _mm512_set1_pd(support2), vmin = _mm512_set1_pd(r2_min);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  int n = c.n;
+  std::uint32_t j = first;
+  for (; j < last && n <= kChunk - kLanes; j += kLanes) {
+    const unsigned left = last - j;
+    const __mmask8 valid = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+    const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(valid, x + j));
+    const __m512d dy =
+        Dim == 3 ? _mm512_sub_pd(vyi, _mm512_maskz_loadu_pd(valid, y + j)) : _mm512_setzero_pd();
+    const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(valid, z + j));
+    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(_mm512_mask_cmp_pd_mask(valid, r2, vs2, _CMP_LT_OQ),
+                                                r2, vmin, _CMP_GE_OQ);
+    _mm512_storeu_pd(c.dx + n, _mm512_maskz_compress_pd(in, dx));
+    _mm512_storeu_pd(c.dy + n, _mm512_maskz_compress_pd(in, dy));
+    _mm512_storeu_pd(c.dz + n, _mm512_maskz_compress_pd(in, dz));
+    _mm512_storeu_pd(c.r2 + n, _mm512_maskz_compress_pd(in, r2));
+    const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.j + n), _mm256_maskz_compress_epi32(in, idx));
+    n += __builtin_popcount(in);
+  }
+  c.n = n;
+  return std::min(j, last);
+}
+#else
+constexpr int kLanes = 1;
+template <int Dim>
+std::uint32_t collect_pairs(const double* x, const double* y, const double* z, double xi, double yi,
+                            double zi, double support2, double r2_min, std::uint32_t first,
+                            std::uint32_t last, PairChunk& c) {
+  int n = c.n;
+  std::uint32_t j = first;
+  for (; j < last && n < kChunk; ++j) {
+    const double dx = xi - x[j], dy = Dim == 3 ? yi - y[j] : 0.0, dz = zi - z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    c.dx[n] = dx, c.dy[n] = dy, c.dz[n] = dz, c.r2[n] = r2, c.j[n] = j;
+    n += (r2 < support2) & (r2 >= r2_min);
+  }
+  c.n = n;
+  return j;
+}
+#endif
+
+// Sums of one fluid particle over its fluid pairs, without the factor m common to all terms.
+struct PairSums {
+  double ax = 0, ay = 0, az = 0, cont = 0, diff = 0;
+};
+
+template <int Dim, KernelShape Base, KernelShape Press>
+struct FluidPairs {
+  // Constants of the pair pass.
+  double inv_h, eta2, sig_base, sig_press, two_visc, hx, hy, hz;
+  // Neighbour fields, indexed by sorted particle.
+  const double *vx, *vy, *vz, *rho, *inv_rho, *pr2;
+
+  // Adds the pairs of chunk c of particle (vxi.., rhoi, pr2i) to s.
+  void add(PairChunk& c, double vxi, double vyi, double vzi, double rhoi, double pr2i,
+           PairSums& s) const {
+    double axi = 0, ayi = 0, azi = 0, cont = 0, diff = 0;
+    const int n = c.n;
+    for (int t = n; t < n + 8; ++t) c.r2[t] = 1.0;
+    sqrt_blocks(c.r2, c.r, n);
+#pragma omp simd reduction(+ : axi, ayi, azi, cont, diff)
+    for (int t = 0; t < n; ++t) {
+      const std::uint32_t j = c.j[t];
+      const double dx = c.dx[t], dy = c.dy[t], dz = c.dz[t], r2 = c.r2[t];
+      const double inv_r = 1.0 / c.r[t], q = r2 * inv_r * inv_h;
+      const double fc = kernel_f<Base>(q, inv_r, sig_base);
+      const double fp = kernel_f<Press>(q, inv_r, sig_press);
+      const double rhoj = rho[j];
+      const double u_dot_r =
+          (vxi - vx[j]) * dx + (Dim == 3 ? (vyi - vy[j]) * dy : 0.0) + (vzi - vz[j]) * dz;
+      cont += inv_rho[j] * u_dot_r * fc;
+      // One division serves the viscosity's 1/(rho_bar (r^2 + eta^2)) and delta-SPH's
+      // r^2 / (r^2 + eta^2).
+      const double rho_sum = rhoi + rhoj;
+      const double inv_den = 1.0 / (rho_sum * (r2 + eta2));
+      const double h_dot_r = hx * dx + hy * dy + hz * dz;
+      diff += inv_rho[j] * (rhoi - rhoj - h_dot_r) * fc * r2 * rho_sum * inv_den;
+      const double f = two_visc * u_dot_r * inv_den * fc - (pr2i + pr2[j]) * fp;
+      axi += f * dx;
+      if constexpr (Dim == 3) ayi += f * dy;
+      azi += f * dz;
+    }
+    s.ax += axi, s.ay += ayi, s.az += azi, s.cont += cont, s.diff += diff;
+  }
+};
+
 template <int Dim, KernelShape Base, KernelShape Press>
 void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGrid& grid,
                   const RateSources& src) {
   const std::size_t n = f.size();
-  const double h = k.h, inv_h = 1.0 / h, support2 = 4.0 * h * h, eta2 = 0.01 * h * h;
+  const double h = k.h, inv_h = 1.0 / h, support = 2.0 * h, support2 = support * support;
+  const double r2_min = 1e-24 * support2;
   const double sig_base = Kernel::norm(Base, Dim) / std::pow(h, Dim + 1);
   const double sig_press =
       Kernel::norm(Press, Dim) / std::pow(h, Dim + 1) * k.pressure_gradient_scale;
   const double m = k.mass, c = k.c, c2 = c * c;
   const double visc = k.alpha * c * h;
   const double diffusion = 2.0 * k.delta * h * c;
-  // The hydrostatic density difference of delta-SPH, rho_ref g.r / c^2, as one dot product.
-  const double hx = k.rho_ref * k.g.x() / c2, hy = k.rho_ref * k.g.y() / c2,
-               hz = k.rho_ref * k.g.z() / c2;
   const double gx = k.g.x(), gy = k.g.y(), gz = k.g.z();
   const double* x = f.x.data();
   const double* y = f.y.data();
   const double* z = f.z.data();
-  const double* vx = f.pvx.data();
-  const double* vy = f.pvy.data();
-  const double* vz = f.pvz.data();
   const double* rho = f.prho.data();
   const double* p = f.p.data();
   // Per-particle quotients, computed once rather than once per pair.
@@ -55,77 +187,81 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
     inv_rho[i] = 1.0 / rho[i];
     pr2[i] = p[i] * inv_rho[i] * inv_rho[i];
   }
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i];
-    const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const double rhoi = rho[i], pi = p[i];
-    const double p_over_rho2 = pr2[i];
-    double axi = 0, ayi = 0, azi = 0, cont = 0, diff = 0;
+  // The hydrostatic density difference of delta-SPH, rho_ref g.r / c^2, as one dot product.
+  const FluidPairs<Dim, Base, Press> pairs{inv_h,
+                                           0.01 * h * h,
+                                           sig_base,
+                                           sig_press,
+                                           2.0 * visc,
+                                           k.rho_ref * gx / c2,
+                                           k.rho_ref * gy / c2,
+                                           k.rho_ref * gz / c2,
+                                           f.pvx.data(),
+                                           f.pvy.data(),
+                                           f.pvz.data(),
+                                           rho,
+                                           inv_rho,
+                                           pr2};
+#pragma omp parallel
+  {
+    PairChunk chunk;
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double xi = x[i], yi = y[i], zi = z[i];
+      const double vxi = f.pvx[i], vyi = f.pvy[i], vzi = f.pvz[i];
+      const double rhoi = rho[i], pi = p[i];
+      PairSums sums;
 
-    std::array<NeighbourGrid::Range, 9> rows;
-    const long cell = grid.cell_of_sorted(i);
-    const int nrows = grid.neighbour_rows(cell, rows);
-    for (int r = 0; r < nrows; ++r) {
-      for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j) {
-        const double dx = xi - x[j], dy = Dim == 3 ? yi - y[j] : 0.0, dz = zi - z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= support2 || r2 < 1e-24 * support2) continue;
-        const double inv_r = 1.0 / std::sqrt(r2), q = r2 * inv_r * inv_h;
-        const double fc = kernel_f<Base>(q, inv_r, sig_base);
-        const double fp = kernel_f<Press>(q, inv_r, sig_press);
-        const double rhoj = rho[j];
-        const double vol = m * inv_rho[j];
-        const double u_dot_r =
-            (vxi - vx[j]) * dx + (Dim == 3 ? (vyi - vy[j]) * dy : 0.0) + (vzi - vz[j]) * dz;
-        cont += vol * u_dot_r * fc;
-        // One division serves the viscosity's 1/(rho_bar (r^2 + eta^2)) and delta-SPH's
-        // r^2 / (r^2 + eta^2).
-        const double rho_sum = rhoi + rhoj;
-        const double inv_den = 1.0 / (rho_sum * (r2 + eta2));
-        const double h_dot_r = hx * dx + hy * dy + hz * dz;
-        diff += vol * (rhoi - rhoj - h_dot_r) * fc * r2 * rho_sum * inv_den;
-        const double pressure = -m * (p_over_rho2 + pr2[j]) * fp;
-        const double viscous = 2.0 * m * visc * u_dot_r * inv_den * fc;
-        const double s = pressure + viscous;
-        axi += s * dx;
-        if constexpr (Dim == 3) ayi += s * dy;
-        azi += s * dz;
-      }
-    }
-    double drho = rhoi * cont + diffusion * diff;
-
-    if (src.solids) {
-      const SolidParticles& s = *src.solids;
-      std::array<NeighbourGrid::Range, 9> srows;
-      const int ns = src.solid_grid->neighbour_rows(cell, srows);
-      for (int r = 0; r < ns; ++r) {
-        for (std::uint32_t j = srows[r].first; j < srows[r].second; ++j) {
-          const double dx = xi - s.x[j], dy = Dim == 3 ? yi - s.y[j] : 0.0, dz = zi - s.z[j];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= support2 || r2 < 1e-24 * support2) continue;
-          const double dist = std::sqrt(r2), inv_r = 1.0 / dist, q = dist * inv_h;
-          const double fc = kernel_f<Base>(q, inv_r, sig_base);
-          const double fp = kernel_f<Press>(q, inv_r, sig_press);
-          const double vs = s.volume[j];
-          // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
-          const double pressure = -k.rho_ref * vs * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
-          axi += pressure * dx;
-          if constexpr (Dim == 3) ayi += pressure * dy;
-          azi += pressure * dz;
-          // eq. (12): 2 rho_a [(u_s - u_a).n_s] (n_s . r_sa) F V_s, r_sa = -r_as.
-          const double un = (s.vx[j] - vxi) * s.nx[j] + (s.vy[j] - vyi) * s.ny[j] +
-                            (s.vz[j] - vzi) * s.nz[j];
-          const double n_dot_r = -(s.nx[j] * dx + s.ny[j] * dy + s.nz[j] * dz);
-          drho += 2.0 * rhoi * un * n_dot_r * fc * vs;
+      std::array<NeighbourGrid::Range, 9> rows;
+      const int nrows = grid.neighbour_rows_within(xi, yi, zi, support, rows);
+      chunk.n = 0;
+      for (int r = 0; r < nrows; ++r) {
+        std::uint32_t j = rows[r].first;
+        const std::uint32_t last = rows[r].second;
+        while (j < last) {
+          j = collect_pairs<Dim>(x, y, z, xi, yi, zi, support2, r2_min, j, last, chunk);
+          if (chunk.n > kChunk - kLanes) {
+            pairs.add(chunk, vxi, vyi, vzi, rhoi, pr2[i], sums);
+            chunk.n = 0;
+          }
         }
       }
-    }
+      pairs.add(chunk, vxi, vyi, vzi, rhoi, pr2[i], sums);
+      double axi = m * sums.ax, ayi = m * sums.ay, azi = m * sums.az;
+      double drho = rhoi * m * sums.cont + diffusion * m * sums.diff;
 
-    f.ax[i] = axi + gx;
-    f.ay[i] = Dim == 3 ? ayi + gy : 0.0;
-    f.az[i] = azi + gz;
-    f.drho[i] = drho;
+      if (src.solids) {
+        const SolidParticles& s = *src.solids;
+        std::array<NeighbourGrid::Range, 9> srows;
+        const int ns = src.solid_grid->neighbour_rows_within(xi, yi, zi, support, srows);
+        for (int r = 0; r < ns; ++r) {
+          for (std::uint32_t j = srows[r].first; j < srows[r].second; ++j) {
+            const double dx = xi - s.x[j], dy = Dim == 3 ? yi - s.y[j] : 0.0, dz = zi - s.z[j];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= support2 || r2 < r2_min) continue;
+            const double dist = std::sqrt(r2), inv_r = 1.0 / dist, q = dist * inv_h;
+            const double fc = kernel_f<Base>(q, inv_r, sig_base);
+            const double fp = kernel_f<Press>(q, inv_r, sig_press);
+            const double vs = s.volume[j];
+            // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
+            const double pressure = -k.rho_ref * vs * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
+            axi += pressure * dx;
+            if constexpr (Dim == 3) ayi += pressure * dy;
+            azi += pressure * dz;
+            // eq. (12): 2 rho_a [(u_s - u_a).n_s] (n_s . r_sa) F V_s, r_sa = -r_as.
+            const double un =
+                (s.vx[j] - vxi) * s.nx[j] + (s.vy[j] - vyi) * s.ny[j] + (s.vz[j] - vzi) * s.nz[j];
+            const double n_dot_r = -(s.nx[j] * dx + s.ny[j] * dy + s.nz[j] * dz);
+            drho += 2.0 * rhoi * un * n_dot_r * fc * vs;
+          }
+        }
+      }
+
+      f.ax[i] = axi + gx;
+      f.ay[i] = Dim == 3 ? ayi + gy : 0.0;
+      f.az[i] = azi + gz;
+      f.drho[i] = drho;
+    }
   }
 }
 
@@ -205,7 +341,7 @@ void compute_solid_pressures(const FluidConstants& k, const FluidParticles& f,
     const Vec3 ns(s.nx[j], s.ny[j], s.nz[j]);
     const Vec3 as(s.ax[j], s.ay[j], s.az[j]);
     const double g_minus_a_n = (k.g - as).dot(ns);
-    const int nrows = grid.neighbour_rows_of_point(xs, rows);
+    const int nrows = grid.neighbour_rows_within(xs.x(), xs.y(), xs.z(), 2.0 * k.h, rows);
     double num = 0.0, den = 0.0;
     for (int r = 0; r < nrows; ++r) {
       for (std::uint32_t i = rows[r].first; i < rows[r].second; ++i) {

@@ -12,25 +12,30 @@ NeighbourGrid::NeighbourGrid(const Box& box, double cell, int dim) : box_(box), 
   };
   cell_ = cell;
   inv_cell_ = 1.0 / cell_;
-  nx_ = cells_along(extent.x()) + 2;
+  inv_slab_ = kSlabs / cell_;
+  nx_ = (cells_along(extent.x()) + 2) * kSlabs;
   nz_ = cells_along(extent.z()) + 2;
   ny_ = dim == 2 ? 1 : cells_along(extent.y()) + 2;
-  origin_ = box.min - Vec3::Constant(cell_);
-  if (dim == 2) origin_.y() = 0.0;
   start_.assign(static_cast<std::size_t>(cells()) + 1, 0);
+}
+
+int NeighbourGrid::slab_of(double x) const {
+  // The first kSlabs slabs are the ghost cell below box.min; the last interior slab also takes
+  // x = box.max.
+  const double s = std::floor((x - box_.min.x()) * inv_slab_);
+  return static_cast<int>(std::clamp(s, -double(kSlabs), double(nx_ - 2 * kSlabs - 1))) + kSlabs;
 }
 
 long NeighbourGrid::cell_of(double x, double y, double z) const {
   if (!(x >= box_.min.x() && x <= box_.max.x() && z >= box_.min.z() && z <= box_.max.z()))
     return -1;
-  const int i = std::min(nx_ - 2, 1 + static_cast<int>((x - box_.min.x()) * inv_cell_));
   const int k = std::min(nz_ - 2, 1 + static_cast<int>((z - box_.min.z()) * inv_cell_));
   int j = 0;
   if (dim_ == 3) {
     if (!(y >= box_.min.y() && y <= box_.max.y())) return -1;
     j = std::min(ny_ - 2, 1 + static_cast<int>((y - box_.min.y()) * inv_cell_));
   }
-  return index(i, j, k);
+  return index(slab_of(x), j, k);
 }
 
 long NeighbourGrid::sort(const double* x, const double* y, const double* z, std::size_t n,
@@ -52,9 +57,9 @@ long NeighbourGrid::sort(const double* x, const double* y, const double* z, std:
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   order.resize(n);
   sorted_cell_.resize(n);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t p = 0; p < n; ++p) {
-    const std::uint32_t k = fill[point_cell_[p]]++;
+    const std::uint32_t k = fill_[point_cell_[p]]++;
     order[k] = static_cast<std::uint32_t>(p);
     sorted_cell_[k] = point_cell_[p];
   }
@@ -62,15 +67,16 @@ long NeighbourGrid::sort(const double* x, const double* y, const double* z, std:
 }
 
 int NeighbourGrid::neighbour_rows(long cell, std::array<Range, 9>& rows) const {
-  const int i = static_cast<int>(cell % nx_);
+  const int i = static_cast<int>(cell % nx_) / kSlabs;
   const long rest = cell / nx_;
   const int j = static_cast<int>(rest % ny_);
   const int k = static_cast<int>(rest / ny_);
   int count = 0;
   const int jlo = dim_ == 3 ? j - 1 : j, jhi = dim_ == 3 ? j + 1 : j;
+  const int first = (i - 1) * kSlabs, last = (i + 2) * kSlabs - 1;
   for (int kk = k - 1; kk <= k + 1; ++kk)
     for (int jj = jlo; jj <= jhi; ++jj)
-      rows[count++] = {start_[index(i - 1, jj, kk)], start_[index(i + 1, jj, kk) + 1]};
+      rows[count++] = {start_[index(first, jj, kk)], start_[index(last, jj, kk) + 1]};
   return count;
 }
 
@@ -79,8 +85,41 @@ int NeighbourGrid::neighbour_rows_of_point(const Vec3& p, std::array<Range, 9>& 
   return c < 0 ? 0 : neighbour_rows(c, rows);
 }
 
+int NeighbourGrid::neighbour_rows_within(double x, double y, double z, double radius,
+                                         std::array<Range, 9>& rows) const {
+  const long cell = cell_of(x, y, z);
+  if (cell < 0) return 0;
+  const long rest = cell / nx_;
+  const int j = static_cast<int>(rest % ny_);
+  const int k = static_cast<int>(rest / ny_);
+  // Distances from the point to the faces of its cell below and above, in y and z; a hair
+  // shorter than computed, so that a point on a face (sorted either side of it by round-off)
+  // is never missed. Rows are a superset: the caller still tests every distance.
+  const double slack = 1e-9 * cell_;
+  auto gaps = [&](double v, double lo, int c) {
+    const double below = v - (lo + (c - 1) * cell_);
+    return std::array<double, 3>{std::max(0.0, below - slack), 0.0,
+                                 std::max(0.0, cell_ - below - slack)};
+  };
+  const std::array<double, 3> gz = gaps(z, box_.min.z(), k);
+  const std::array<double, 3> gy = dim_ == 3 ? gaps(y, box_.min.y(), j) : std::array<double, 3>{};
+  const double r2 = radius * radius;
+  const int jlo = dim_ == 3 ? -1 : 0, jhi = dim_ == 3 ? 1 : 0;
+  int count = 0;
+  for (int dk = -1; dk <= 1; ++dk)
+    for (int dj = jlo; dj <= jhi; ++dj) {
+      const double d2 = gz[dk + 1] * gz[dk + 1] + gy[dj + 1] * gy[dj + 1];
+      if (d2 >= r2) continue;
+      const double reach = std::sqrt(r2 - d2) * (1.0 + 1e-12) + slack;
+      const long base = index(0, j + dj, k + dk);
+      const Range range{start_[base + slab_of(x - reach)], start_[base + slab_of(x + reach) + 1]};
+      if (range.first < range.second) rows[count++] = range;
+    }
+  return count;
+}
+
 std::size_t NeighbourGrid::memory_bytes() const {
-  return (start_.capacity() + sorted_cell_.capacity() + point_cell_.capacity()) *
+  return (start_.capacity() + sorted_cell_.capacity() + point_cell_.capacity() + fill_.capacity()) *
          sizeof(std::uint32_t);
 }
 
