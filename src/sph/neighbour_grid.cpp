@@ -19,13 +19,6 @@ NeighbourGrid::NeighbourGrid(const Box& box, double cell, int dim) : box_(box), 
   start_.assign(static_cast<std::size_t>(cells()) + 1, 0);
 }
 
-int NeighbourGrid::slab_of(double x) const {
-  // The first kSlabs slabs are the ghost cell below box.min; the last interior slab also takes
-  // x = box.max.
-  const double s = std::floor((x - box_.min.x()) * inv_slab_);
-  return static_cast<int>(std::clamp(s, -double(kSlabs), double(nx_ - 2 * kSlabs - 1))) + kSlabs;
-}
-
 long NeighbourGrid::cell_of(double x, double y, double z) const {
   if (!(x >= box_.min.x() && x <= box_.max.x() && z >= box_.min.z() && z <= box_.max.z()))
     return -1;
@@ -83,39 +76,6 @@ int NeighbourGrid::neighbour_rows(long cell, std::array<Range, 9>& rows) const {
 int NeighbourGrid::neighbour_rows_of_point(const Vec3& p, std::array<Range, 9>& rows) const {
   const long c = cell_of(p.x(), p.y(), p.z());
   return c < 0 ? 0 : neighbour_rows(c, rows);
-}
-
-int NeighbourGrid::neighbour_rows_within(double x, double y, double z, double radius,
-                                         std::array<Range, 9>& rows) const {
-  const long cell = cell_of(x, y, z);
-  if (cell < 0) return 0;
-  const long rest = cell / nx_;
-  const int j = static_cast<int>(rest % ny_);
-  const int k = static_cast<int>(rest / ny_);
-  // Distances from the point to the faces of its cell below and above, in y and z; a hair
-  // shorter than computed, so that a point on a face (sorted either side of it by round-off)
-  // is never missed. Rows are a superset: the caller still tests every distance.
-  const double slack = 1e-9 * cell_;
-  auto gaps = [&](double v, double lo, int c) {
-    const double below = v - (lo + (c - 1) * cell_);
-    return std::array<double, 3>{std::max(0.0, below - slack), 0.0,
-                                 std::max(0.0, cell_ - below - slack)};
-  };
-  const std::array<double, 3> gz = gaps(z, box_.min.z(), k);
-  const std::array<double, 3> gy = dim_ == 3 ? gaps(y, box_.min.y(), j) : std::array<double, 3>{};
-  const double r2 = radius * radius;
-  const int jlo = dim_ == 3 ? -1 : 0, jhi = dim_ == 3 ? 1 : 0;
-  int count = 0;
-  for (int dk = -1; dk <= 1; ++dk)
-    for (int dj = jlo; dj <= jhi; ++dj) {
-      const double d2 = gz[dk + 1] * gz[dk + 1] + gy[dj + 1] * gy[dj + 1];
-      if (d2 >= r2) continue;
-      const double reach = std::sqrt(r2 - d2) * (1.0 + 1e-12) + slack;
-      const long base = index(0, j + dj, k + dk);
-      const Range range{start_[base + slab_of(x - reach)], start_[base + slab_of(x + reach) + 1]};
-      if (range.first < range.second) rows[count++] = range;
-    }
-  return count;
 }
 
 std::size_t NeighbourGrid::memory_bytes() const {

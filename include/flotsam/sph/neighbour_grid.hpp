@@ -11,7 +11,9 @@
 // extra cost per candidate. The grid carries one layer of empty ghost cells on each side, so
 // rows never need clamping. Only gathers: every particle sums into itself, no write races.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -71,5 +73,47 @@ class NeighbourGrid {
   std::vector<std::uint32_t> point_cell_;   // scratch: cell of each unsorted point
   std::vector<std::uint32_t> fill_;         // scratch of the counting sort
 };
+
+// Inline: called once per particle by the rates, where its cost is that of a few candidates.
+inline int NeighbourGrid::slab_of(double x) const {
+  // The first kSlabs slabs are the ghost cell below box.min; the last interior slab also takes
+  // x = box.max.
+  const double s = std::floor((x - box_.min.x()) * inv_slab_);
+  return static_cast<int>(std::clamp(s, -double(kSlabs), double(nx_ - 2 * kSlabs - 1))) + kSlabs;
+}
+
+inline int NeighbourGrid::neighbour_rows_within(double x, double y, double z, double radius,
+                                                std::array<Range, 9>& rows) const {
+  if (!(x >= box_.min.x() && x <= box_.max.x() && z >= box_.min.z() && z <= box_.max.z())) return 0;
+  if (dim_ == 3 && !(y >= box_.min.y() && y <= box_.max.y())) return 0;
+  // The point's cell in y and z as cell_of() finds it, and its distances to the faces of that
+  // cell below and above; a hair shorter than computed, so that a point on a face (sorted either
+  // side of it by round-off) is never missed. Rows are a superset: the caller still tests
+  // every distance.
+  const double slack = 1e-9 * cell_;
+  auto gaps = [&](double v, double lo, int cells, int& c) {
+    c = std::min(cells - 2, 1 + static_cast<int>((v - lo) * inv_cell_));
+    const double below = v - (lo + (c - 1) * cell_);
+    return std::array<double, 3>{std::max(0.0, below - slack), 0.0,
+                                 std::max(0.0, cell_ - below - slack)};
+  };
+  int j = 0, k = 0;
+  const std::array<double, 3> gz = gaps(z, box_.min.z(), nz_, k);
+  const std::array<double, 3> gy =
+      dim_ == 3 ? gaps(y, box_.min.y(), ny_, j) : std::array<double, 3>{};
+  const double r2 = radius * radius;
+  const int jlo = dim_ == 3 ? -1 : 0, jhi = dim_ == 3 ? 1 : 0;
+  int count = 0;
+  for (int dk = -1; dk <= 1; ++dk)
+    for (int dj = jlo; dj <= jhi; ++dj) {
+      const double d2 = gz[dk + 1] * gz[dk + 1] + gy[dj + 1] * gy[dj + 1];
+      const double reach = std::sqrt(std::max(r2 - d2, 0.0)) * (1.0 + 1e-12) + slack;
+      const std::uint32_t* row = start_.data() + index(0, j + dj, k + dk);
+      const std::uint32_t first = row[slab_of(x - reach)];
+      // A row beyond the radius is left empty.
+      rows[count++] = {first, d2 < r2 ? row[slab_of(x + reach) + 1] : first};
+    }
+  return count;
+}
 
 }  // namespace flotsam
