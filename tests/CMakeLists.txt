@@ -10,3 +10,4 @@ target_compile_definitions(flotsam_tests PRIVATE
   FLOTSAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FLOTSAM_BINARY="$<TARGET_FILE:flotsam>")
 add_dependencies(flotsam_tests flotsam)
 gtest_discover_tests(flotsam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_subdirectory(bench)

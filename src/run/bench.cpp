@@ -1,10 +1,12 @@
 #include "flotsam/run/bench.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "flotsam/io/summary_json.hpp"
 #include "flotsam/run/simulation.hpp"
@@ -31,20 +33,26 @@ Scene bench_scene(long particles) {
   return s;
 }
 
-double neighbours_per_particle(const Simulation& sim) {
+// Neighbours inside the support per particle, and the share of the candidates that the rates
+// visit (the trimmed rows of neighbour_rows_within) that are neighbours.
+std::pair<double, double> neighbour_counts(const Simulation& sim) {
   const State& s = sim.state();
-  const double support2 = 4.0 * sim.model().k.h * sim.model().k.h;
-  long total = 0;
+  const double support = 2.0 * sim.model().k.h, support2 = support * support;
+  long total = 0, candidates = 0;
   const std::size_t n = s.fluid.size();
-#pragma omp parallel for reduction(+ : total)
+#pragma omp parallel for reduction(+ : total, candidates)
   for (std::size_t i = 0; i < n; ++i) {
     std::array<NeighbourGrid::Range, 9> rows;
-    const int nr = s.grid.neighbour_rows(s.grid.cell_of_sorted(i), rows);
-    for (int r = 0; r < nr; ++r)
+    const Vec3 xi = s.fluid.position(i);
+    const int nr = s.grid.neighbour_rows_within(xi.x(), xi.y(), xi.z(), support, rows);
+    for (int r = 0; r < nr; ++r) {
+      candidates += rows[r].second - rows[r].first;
       for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j)
-        if (j != i && (s.fluid.position(i) - s.fluid.position(j)).squaredNorm() < support2) ++total;
+        if (j != i && (xi - s.fluid.position(j)).squaredNorm() < support2) ++total;
+    }
   }
-  return n ? static_cast<double>(total) / n : 0.0;
+  return {n ? static_cast<double>(total) / n : 0.0,
+          candidates ? static_cast<double>(total) / candidates : 0.0};
 }
 
 }  // namespace
@@ -66,7 +74,16 @@ BenchResult run_bench(const BenchOptions& o) {
   r.steps = o.steps;
   r.threads = omp_get_max_threads();
   r.particle_steps_per_s = r.wall_s > 0 ? static_cast<double>(r.particles) * r.steps / r.wall_s : 0;
-  r.neighbours_per_particle = neighbours_per_particle(sim);
+  std::tie(r.neighbours_per_particle, r.candidates_inside) = neighbour_counts(sim);
+  const State& st = sim.state();
+  const double bytes = static_cast<double>(
+      st.fluid.memory_bytes() + st.grid.memory_bytes() + st.solid_grid.memory_bytes() +
+      st.order.capacity() * sizeof(std::uint32_t) + st.scratch.capacity() * sizeof(double) +
+      st.scratch_id.capacity() * sizeof(std::int32_t) +
+      st.diagnostics.wall_distance.capacity() * sizeof(double));
+  r.memory_bytes_per_particle = r.particles ? bytes / r.particles : 0.0;
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) r.max_rss_bytes = 1024.0 * usage.ru_maxrss;
   return r;
 }
 
@@ -76,8 +93,10 @@ std::string bench_json(const BenchResult& r) {
     << ", \"wall_s\": " << json_number(r.wall_s)
     << ", \"particle_steps_per_s\": " << json_number(r.particle_steps_per_s)
     << ", \"neighbours_per_particle\": " << json_number(r.neighbours_per_particle)
+    << ", \"candidates_inside\": " << json_number(r.candidates_inside)
     << ", \"threads\": " << r.threads << ", \"setup_s\": " << json_number(r.setup_s)
-    << ", \"stages_s\": {";
+    << ", \"memory_bytes_per_particle\": " << json_number(r.memory_bytes_per_particle)
+    << ", \"max_rss_bytes\": " << json_number(r.max_rss_bytes) << ", \"stages_s\": {";
   bool first = true;
   for (const auto& [stage, seconds] : r.stages_s) {
     s << (first ? "" : ", ") << "\"" << json_escape(stage) << "\": " << json_number(seconds);

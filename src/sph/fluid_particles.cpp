@@ -3,9 +3,18 @@
 namespace flotsam {
 
 void FluidParticles::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &rho, &ax, &ay, &az, &drho, &pvx, &pvy, &pvz, &prho, &p})
+  for (auto* a :
+       {&x, &y, &z, &vx, &vy, &vz, &rho, &ax, &ay, &az, &drho, &pvx, &pvy, &pvz, &prho, &p})
     a->resize(n, 0.0);
   id.resize(n, -1);
+}
+
+std::size_t FluidParticles::memory_bytes() const {
+  std::size_t doubles = 0;
+  for (const auto* a : {&x, &y, &z, &vx, &vy, &vz, &rho, &ax, &ay, &az, &drho, &pvx, &pvy, &pvz,
+                        &prho, &p, &inv_rho, &p_over_rho2})
+    doubles += a->capacity();
+  return doubles * sizeof(double) + id.capacity() * sizeof(std::int32_t);
 }
 
 void FluidParticles::push_back(const Vec3& pos, const Vec3& vel, double density,

@@ -20,8 +20,13 @@ struct BenchResult {
   double wall_s = 0.0;
   double particle_steps_per_s = 0.0;
   double neighbours_per_particle = 0.0;
+  double candidates_inside = 0.0;  // share of the candidates the rates visit that are neighbours
   int threads = 1;
   double setup_s = 0.0;
+  // Bytes per fluid particle of what grows with the particles: the particle arrays, the grids
+  // and the step's scratch (the wall tables and the code are not counted).
+  double memory_bytes_per_particle = 0.0;
+  double max_rss_bytes = 0.0;  // peak resident memory of the process
   std::map<std::string, double> stages_s;
 };
 

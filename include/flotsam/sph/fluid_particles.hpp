@@ -22,6 +22,8 @@ struct FluidParticles {
   std::vector<double> inv_rho, p_over_rho2;  // 1/rho* and p*/rho*^2, scratch of the rates
 
   std::size_t size() const { return x.size(); }
+  // Bytes held by the arrays (capacities), scratch included.
+  std::size_t memory_bytes() const;
   void resize(std::size_t n);
   void push_back(const Vec3& pos, const Vec3& vel, double density, std::int32_t ident);
   Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
