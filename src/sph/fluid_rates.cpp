@@ -40,7 +40,7 @@ struct PairChunk {
   alignas(64) double dz[kChunk + 8];
   alignas(64) double r2[kChunk + 8];
   alignas(64) double r[kChunk + 8];
-  alignas(64) std::uint32_t j[kChunk + 8];
+  alignas(64) std::int32_t j[kChunk + 8];  // signed: gathers with 32-bit indices
   int n = 0;
 };
 
@@ -106,7 +106,7 @@ std::uint32_t collect_pairs(const double* x, const double* y, const double* z, d
   for (; j < last && n < kChunk; ++j) {
     const double dx = xi - x[j], dy = Dim == 3 ? yi - y[j] : 0.0, dz = zi - z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    c.dx[n] = dx, c.dy[n] = dy, c.dz[n] = dz, c.r2[n] = r2, c.j[n] = j;
+    c.dx[n] = dx, c.dy[n] = dy, c.dz[n] = dz, c.r2[n] = r2, c.j[n] = static_cast<std::int32_t>(j);
     n += (r2 < support2) & (r2 >= r2_min);
   }
   c.n = n;
@@ -133,9 +133,16 @@ struct FluidPairs {
     const int n = c.n;
     for (int t = n; t < n + 8; ++t) c.r2[t] = 1.0;
     sqrt_blocks(c.r2, c.r, n);
+    // Locals, so that the gathers address base + 8 j (members would be reloaded as vectors).
+    const double* __restrict vx = this->vx;
+    const double* __restrict vy = this->vy;
+    const double* __restrict vz = this->vz;
+    const double* __restrict rho = this->rho;
+    const double* __restrict inv_rho = this->inv_rho;
+    const double* __restrict pr2 = this->pr2;
 #pragma omp simd reduction(+ : axi, ayi, azi, cont, diff)
     for (int t = 0; t < n; ++t) {
-      const std::uint32_t j = c.j[t];
+      const std::int32_t j = c.j[t];
       const double dx = c.dx[t], dy = c.dy[t], dz = c.dz[t], r2 = c.r2[t];
       const double inv_r = 1.0 / c.r[t], q = r2 * inv_r * inv_h;
       const double fc = kernel_f<Base>(q, inv_r, sig_base);
