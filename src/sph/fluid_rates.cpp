@@ -140,7 +140,7 @@ struct FluidPairs {
     const double* __restrict rho = this->rho;
     const double* __restrict inv_rho = this->inv_rho;
     const double* __restrict pr2 = this->pr2;
-#pragma omp simd reduction(+ : axi, ayi, azi, cont, diff)
+#pragma omp simd simdlen(8) reduction(+ : axi, ayi, azi, cont, diff)
     for (int t = 0; t < n; ++t) {
       const std::int32_t j = c.j[t];
       const double dx = c.dx[t], dy = c.dy[t], dz = c.dz[t], r2 = c.r2[t];

@@ -7,7 +7,7 @@
 // is one too. neighbour_rows() gives the 9 rows of 3 whole cells (3 in 2D), a superset of the
 // neighbours; neighbour_rows_within() trims each row to the slabs that a sphere of radius
 // r <= 2h around the point reaches, given the point's distance to that row in y-z. The trimmed
-// rows hold about 30% of candidates inside the support against 16% for 27 whole cells, at no
+// rows hold about 36% of candidates inside the support against 16% for 27 whole cells, at no
 // extra cost per candidate. The grid carries one layer of empty ghost cells on each side, so
 // rows never need clamping. Only gathers: every particle sums into itself, no write races.
 #pragma once
@@ -25,9 +25,10 @@ namespace flotsam {
 
 class NeighbourGrid {
  public:
-  // Slabs per cell along x. 4 trims the rows to within 2h/4 of the sphere; more slabs trim
-  // little more (31% of candidates inside against 29%) for a larger start table.
-  static constexpr int kSlabs = 4;
+  // Slabs per cell along x. Measured on `flotsam bench`'s block, the share of candidates inside
+  // the support is 33% with 4 slabs, 36% with 8 and 37% with 16 (whose start table costs
+  // 60 bytes a particle more there, for no speed).
+  static constexpr int kSlabs = 8;
 
   NeighbourGrid() = default;
   // Covers `box` with cells of side >= `cell` (y collapsed to one cell in 2D).
