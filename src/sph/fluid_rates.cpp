@@ -66,9 +66,11 @@ inline void sqrt_blocks(const double* in, double* out, int n) {
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 constexpr int kLanes = 8;
 template <int Dim>
-std::uint32_t collect_pairs(const double* x, const double* y, const double* z, double xi, double yi,
-                            double zi, double support2, double r2_min, std::uint32_t first,
-                            std::uint32_t last, PairChunk& c) {
+[[gnu::always_inline]] inline std::uint32_t collect_pairs(const double* x, const double* y,
+                                                          const double* z, double xi, double yi,
+                                                          double zi, double support2, double r2_min,
+                                                          std::uint32_t first, std::uint32_t last,
+                                                          PairChunk& c) {
   const __m512d vxi = _mm512_set1_pd(xi), vyi = _mm512_set1_pd(yi), vzi = _mm512_set1_pd(zi);
   const __m512d vs2 = _mm512_set1_pd(support2), vmin = _mm512_set1_pd(r2_min);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -98,9 +100,11 @@ std::uint32_t collect_pairs(const double* x, const double* y, const double* z, d
 #else
 constexpr int kLanes = 1;
 template <int Dim>
-std::uint32_t collect_pairs(const double* x, const double* y, const double* z, double xi, double yi,
-                            double zi, double support2, double r2_min, std::uint32_t first,
-                            std::uint32_t last, PairChunk& c) {
+[[gnu::always_inline]] inline std::uint32_t collect_pairs(const double* x, const double* y,
+                                                          const double* z, double xi, double yi,
+                                                          double zi, double support2, double r2_min,
+                                                          std::uint32_t first, std::uint32_t last,
+                                                          PairChunk& c) {
   int n = c.n;
   std::uint32_t j = first;
   for (; j < last && n < kChunk; ++j) {
