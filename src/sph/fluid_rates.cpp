@@ -61,8 +61,9 @@ inline void sqrt_blocks(const double* in, double* out, int n) {
 // The candidate pass: appends to c the candidates j in [first, last) inside the support
 // (r2_min <= r2 < support2), in order, and returns where it stopped: at `last`, or earlier once
 // c holds more than kChunk - kLanes pairs. With AVX-512, 8 candidates at a time, the pairs
-// packed by a compress (no branch on the data); otherwise a scalar loop that stores every
-// candidate and advances the count by the test, also without a branch.
+// packed by a compress (no branch on the data); with AVX2, 4 at a time, packed by a permutation
+// from a table; otherwise a scalar loop that stores every candidate and advances the count by
+// the test, also without a branch. All three give the same pairs in the same order.
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 constexpr int kLanes = 8;
 template <int Dim>
@@ -93,6 +94,65 @@ template <int Dim>
     const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(c.j + n), _mm256_maskz_compress_epi32(in, idx));
     n += __builtin_popcount(in);
+  }
+  c.n = n;
+  return std::min(j, last);
+}
+#elif defined(__AVX2__)
+constexpr int kLanes = 4;
+// lane k of the packed vector takes lane kPack[mask][k] of the candidates (AVX2 has no
+// compress): as 32-bit halves for the doubles, as lanes for the indices.
+struct PackTable {
+  alignas(32) std::int32_t halves[16][8];
+  alignas(16) std::int32_t lanes[16][4];
+  constexpr PackTable() : halves{}, lanes{} {
+    for (int m = 0; m < 16; ++m) {
+      int k = 0;
+      for (int l = 0; l < 4; ++l)
+        if (m & (1 << l)) {
+          halves[m][2 * k] = 2 * l, halves[m][2 * k + 1] = 2 * l + 1, lanes[m][k] = l;
+          ++k;
+        }
+    }
+  }
+};
+constexpr PackTable kPack;
+template <int Dim>
+[[gnu::always_inline]] inline std::uint32_t collect_pairs(const double* x, const double* y,
+                                                          const double* z, double xi, double yi,
+                                                          double zi, double support2, double r2_min,
+                                                          std::uint32_t first, std::uint32_t last,
+                                                          PairChunk& c) {
+  const __m256d vxi = _mm256_set1_pd(xi), vyi = _mm256_set1_pd(yi), vzi = _mm256_set1_pd(zi);
+  const __m256d vs2 = _mm256_set1_pd(support2), vmin = _mm256_set1_pd(r2_min);
+  const __m256i lane = _mm256_setr_epi64x(0, 1, 2, 3);
+  int n = c.n;
+  std::uint32_t j = first;
+  for (; j < last && n <= kChunk - kLanes; j += kLanes) {
+    // Lanes past `last` load with a mask and are never packed.
+    const __m256i valid = _mm256_cmpgt_epi64(_mm256_set1_epi64x(last - j), lane);
+    const __m256d dx = _mm256_sub_pd(vxi, _mm256_maskload_pd(x + j, valid));
+    const __m256d dy =
+        Dim == 3 ? _mm256_sub_pd(vyi, _mm256_maskload_pd(y + j, valid)) : _mm256_setzero_pd();
+    const __m256d dz = _mm256_sub_pd(vzi, _mm256_maskload_pd(z + j, valid));
+    const __m256d r2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx)));
+    const __m256d in = _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(r2, vs2, _CMP_LT_OQ), _mm256_cmp_pd(r2, vmin, _CMP_GE_OQ)),
+        _mm256_castsi256_pd(valid));
+    const int mask = _mm256_movemask_pd(in);
+    const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.halves[mask]));
+    auto pack = [&](__m256d v) {
+      return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), perm));
+    };
+    _mm256_storeu_pd(c.dx + n, pack(dx));
+    _mm256_storeu_pd(c.dy + n, pack(dy));
+    _mm256_storeu_pd(c.dz + n, pack(dz));
+    _mm256_storeu_pd(c.r2 + n, pack(r2));
+    const __m128i idx =
+        _mm_add_epi32(_mm_set1_epi32(static_cast<int>(j)),
+                      _mm_load_si128(reinterpret_cast<const __m128i*>(kPack.lanes[mask])));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(c.j + n), idx);
+    n += __builtin_popcount(mask);
   }
   c.n = n;
   return std::min(j, last);
