@@ -26,12 +26,15 @@ inline double elastic_reaction(const FluidConstants& k, double distance) {
   return -k.c * k.c * std::log(arg) / k.h;
 }
 
-// The pairs of one particle that lie inside the support, gathered from the candidate rows
-// before any kernel arithmetic (DESIGN.md step 5, "why two passes"). The candidate pass is a
-// few operations per candidate with no branch that depends on the data, so that the 70% of
-// candidates outside the support cost little and mispredict nothing; the pair pass then runs
-// over a dense list that the compiler vectorises (gathers of the neighbour's fields, the kernel
-// polynomial as a select). A particle with more pairs than kChunk flushes the chunk and goes on.
+// Why two passes: the pairs of one particle that lie inside the support are gathered from the
+// candidate rows before any kernel arithmetic. The candidate pass is a few operations per
+// candidate with no branch that depends on the data, so that the ~64% of candidates outside
+// the support cost little and mispredict nothing (a test-and-continue loop mispredicts on
+// about every third candidate); the pair pass then runs over a dense list that the compiler
+// vectorises (gathers of the neighbour's fields, the kernel polynomial as a select). The chunk
+// lives on the stack of each thread: no allocation. A particle with more pairs than kChunk
+// flushes the chunk and goes on. The order of the pairs, hence of the sums, depends only on
+// the sorted particles, never on the thread count.
 constexpr int kChunk = 256;
 struct PairChunk {
   // + 8: whole vectors are stored past the count, and square roots taken in blocks of 8.
