@@ -12,25 +12,23 @@ NeighbourGrid::NeighbourGrid(const Box& box, double cell, int dim) : box_(box), 
   };
   cell_ = cell;
   inv_cell_ = 1.0 / cell_;
-  nx_ = cells_along(extent.x()) + 2;
+  inv_slab_ = kSlabs / cell_;
+  nx_ = (cells_along(extent.x()) + 2) * kSlabs;
   nz_ = cells_along(extent.z()) + 2;
   ny_ = dim == 2 ? 1 : cells_along(extent.y()) + 2;
-  origin_ = box.min - Vec3::Constant(cell_);
-  if (dim == 2) origin_.y() = 0.0;
   start_.assign(static_cast<std::size_t>(cells()) + 1, 0);
 }
 
 long NeighbourGrid::cell_of(double x, double y, double z) const {
   if (!(x >= box_.min.x() && x <= box_.max.x() && z >= box_.min.z() && z <= box_.max.z()))
     return -1;
-  const int i = std::min(nx_ - 2, 1 + static_cast<int>((x - box_.min.x()) * inv_cell_));
   const int k = std::min(nz_ - 2, 1 + static_cast<int>((z - box_.min.z()) * inv_cell_));
   int j = 0;
   if (dim_ == 3) {
     if (!(y >= box_.min.y() && y <= box_.max.y())) return -1;
     j = std::min(ny_ - 2, 1 + static_cast<int>((y - box_.min.y()) * inv_cell_));
   }
-  return index(i, j, k);
+  return index(slab_of(x), j, k);
 }
 
 long NeighbourGrid::sort(const double* x, const double* y, const double* z, std::size_t n,
@@ -52,9 +50,9 @@ long NeighbourGrid::sort(const double* x, const double* y, const double* z, std:
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   order.resize(n);
   sorted_cell_.resize(n);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t p = 0; p < n; ++p) {
-    const std::uint32_t k = fill[point_cell_[p]]++;
+    const std::uint32_t k = fill_[point_cell_[p]]++;
     order[k] = static_cast<std::uint32_t>(p);
     sorted_cell_[k] = point_cell_[p];
   }
@@ -62,15 +60,16 @@ long NeighbourGrid::sort(const double* x, const double* y, const double* z, std:
 }
 
 int NeighbourGrid::neighbour_rows(long cell, std::array<Range, 9>& rows) const {
-  const int i = static_cast<int>(cell % nx_);
+  const int i = static_cast<int>(cell % nx_) / kSlabs;
   const long rest = cell / nx_;
   const int j = static_cast<int>(rest % ny_);
   const int k = static_cast<int>(rest / ny_);
   int count = 0;
   const int jlo = dim_ == 3 ? j - 1 : j, jhi = dim_ == 3 ? j + 1 : j;
+  const int first = (i - 1) * kSlabs, last = (i + 2) * kSlabs - 1;
   for (int kk = k - 1; kk <= k + 1; ++kk)
     for (int jj = jlo; jj <= jhi; ++jj)
-      rows[count++] = {start_[index(i - 1, jj, kk)], start_[index(i + 1, jj, kk) + 1]};
+      rows[count++] = {start_[index(first, jj, kk)], start_[index(last, jj, kk) + 1]};
   return count;
 }
 
@@ -80,7 +79,7 @@ int NeighbourGrid::neighbour_rows_of_point(const Vec3& p, std::array<Range, 9>& 
 }
 
 std::size_t NeighbourGrid::memory_bytes() const {
-  return (start_.capacity() + sorted_cell_.capacity() + point_cell_.capacity()) *
+  return (start_.capacity() + sorted_cell_.capacity() + point_cell_.capacity() + fill_.capacity()) *
          sizeof(std::uint32_t);
 }
 
