@@ -153,3 +153,23 @@ TEST(BodyCases, OpenBodyMeshIsAnInputError) {
   EXPECT_NE(err.find("open-box.obj"), std::string::npos) << err;
   EXPECT_NE(err.find("open edges"), std::string::npos) << err;
 }
+
+// Bullet runs on one thread and every body loop either gathers per particle or sums in particle
+// order, so a scene with a dynamic body gives the same bodies.csv for 1 and 2 threads.
+TEST(BodyCases, BodyResultsDoNotDependOnTheThreadCount) {
+  const std::string scene = (kSource / "cases/floating-cube/scene.yaml").string();
+  std::string bodies[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    const fs::path dir = fresh_dir("threads-" + std::to_string(threads));
+    std::string err;
+    ASSERT_EQ(run_flotsam("run " + scene + " -o " + dir.string() +
+                              " --quiet --set resolution.dx=0.02 --set time.end=0.2 --threads " +
+                              std::to_string(threads),
+                          &err),
+              0)
+        << err;
+    bodies[threads - 1] = read(dir / "bodies.csv");
+  }
+  EXPECT_GT(bodies[0].size(), 1000u);
+  EXPECT_EQ(bodies[0], bodies[1]);
+}

@@ -2,7 +2,7 @@
 #  - yardstick_wcsph: the plain C WCSPH step that `flotsam bench` is measured against;
 #  - flotsam_microbench: Google Benchmark micro-benchmarks of the kernels, the grid and the
 #    rates (only when libbenchmark-dev is installed);
-#  - record.sh appends a row to results/<machine>.csv (see results/README.md).
+#  - record.py appends rows to results/<machine>.csv (see results/README.md).
 find_package(OpenMP REQUIRED COMPONENTS C)
 
 add_executable(yardstick_wcsph yardstick_wcsph.c)
