@@ -12,12 +12,13 @@
 //   5. solid-particle pressures eq. (14) (particle walls); fluid rates eq. (1)-(2) with the
 //      frontier terms;
 //   6. second half kick with the new rates; equation of state;
-//   7. watchdog (NaN, density range, domain, walls).
+//   7. watchdog (NaN, density range, domain, walls, fluid inside bodies).
 // With rigid bodies (METHOD.md sections 3 and 5), after the drift: the fluid's force and moment
 // of the last evaluation go to Bullet, which advances every dynamic body by exactly dt
 // (kinematic bodies take their scripted pose at t + dt); the body particles follow (eq. 9-10)
 // and are sorted into the solid grid; the rates then give their pressures (eq. 14), the fluid
-// terms (eq. 12-13) and the new loads (eq. 7-8).
+// terms (eq. 12-13) and the new loads (eq. 7-8), with SPHERA's elastic safety reaction at body
+// surfaces (its push on the fluid and the opposite one on the body).
 // Bullet's semi-implicit Euler is a leap-frog whose velocities live at half steps; the first step
 // gives the body half a kick so that they do, and the velocity the fluid sees (and bodies.csv
 // reports) is carried to the step's end: v(t) = v_bullet + dt/2 a.
