@@ -416,8 +416,8 @@ std::vector<Element> segment_elements(const std::vector<Segment>& segments, doub
   return elements;
 }
 
-// Closest point of the element to p, and the pseudonormal of the feature it lies on. 3D:
-// Ericson's region tests (Real-Time Collision Detection 5.1.5), which name the feature.
+// Closest point of the element to p, and the pseudonormal of the feature it lies on (3D: the
+// feature closest_feature_on_triangle names).
 Vec3 closest_on_element(const Element& e, const Vec3& p, int dim, Vec3& pseudonormal) {
   const Vec3& a = e.a;
   const Vec3& b = e.b;
@@ -435,43 +435,17 @@ Vec3 closest_on_element(const Element& e, const Vec3& p, int dim, Vec3& pseudono
     pseudonormal = e.face_normal;
     return a + t * ab;
   }
-  const Vec3& c = e.c;
-  const Vec3 ac = c - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) {
-    pseudonormal = e.vertex_normal[0];
-    return a;
+  const ClosestOnTriangle closest = closest_feature_on_triangle(p, a, b, e.c);
+  switch (closest.feature) {
+    case TriangleFeature::VertexA: pseudonormal = e.vertex_normal[0]; break;
+    case TriangleFeature::VertexB: pseudonormal = e.vertex_normal[1]; break;
+    case TriangleFeature::VertexC: pseudonormal = e.vertex_normal[2]; break;
+    case TriangleFeature::EdgeAB: pseudonormal = e.edge_normal[0]; break;
+    case TriangleFeature::EdgeBC: pseudonormal = e.edge_normal[1]; break;
+    case TriangleFeature::EdgeCA: pseudonormal = e.edge_normal[2]; break;
+    case TriangleFeature::Face: pseudonormal = e.face_normal; break;
   }
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) {
-    pseudonormal = e.vertex_normal[1];
-    return b;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    pseudonormal = e.edge_normal[0];
-    return a + (d1 / (d1 - d3)) * ab;
-  }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) {
-    pseudonormal = e.vertex_normal[2];
-    return c;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    pseudonormal = e.edge_normal[2];
-    return a + (d2 / (d2 - d6)) * ac;
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    pseudonormal = e.edge_normal[1];
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  pseudonormal = e.face_normal;
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return closest.point;
 }
 
 // ---------------------------------------------------------------------------------------------

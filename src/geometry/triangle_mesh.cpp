@@ -368,32 +368,39 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
   if (ab.cross(ac).squaredNorm() <= kRelativeZero * kRelativeZero * scale2 * scale2) {
     return closest_point_on_degenerate(p, a, b, c);
   }
+  return closest_feature_on_triangle(p, a, b, c).point;
+}
+
+ClosestOnTriangle closest_feature_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                              const Vec3& c) {
+  using F = TriangleFeature;
+  const Vec3 ab = b - a, ac = c - a;
   // Vertex regions, then edge regions, then the face (Ericson 2005, 5.1.5).
   const Vec3 ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  if (d1 <= 0.0 && d2 <= 0.0) return {a, F::VertexA};
 
   const Vec3 bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
+  if (d3 >= 0.0 && d4 <= d3) return {b, F::VertexB};
 
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return {a + (d1 / (d1 - d3)) * ab, F::EdgeAB};
 
   const Vec3 cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
+  if (d6 >= 0.0 && d5 <= d6) return {c, F::VertexC};
 
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return {a + (d2 / (d2 - d6)) * ac, F::EdgeCA};
 
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    return {b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b), F::EdgeBC};
   }
 
   const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return {a + ab * (vb * denom) + ac * (vc * denom), F::Face};
 }
 
 Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {

@@ -62,6 +62,15 @@ bool contains(const TriangleMesh& mesh, const Vec3& p);
 // Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection, 5.1.5);
 // a degenerate triangle is treated as its edges.
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+// The same for a non-degenerate triangle, naming the feature the closest point lies on (for
+// angle-weighted pseudonormals: a vertex, an edge or the face).
+enum class TriangleFeature { VertexA, VertexB, VertexC, EdgeAB, EdgeBC, EdgeCA, Face };
+struct ClosestOnTriangle {
+  Vec3 point;
+  TriangleFeature feature;
+};
+ClosestOnTriangle closest_feature_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                              const Vec3& c);
 // Closest point on segment a-b to p (a when a == b).
 Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b);
 
