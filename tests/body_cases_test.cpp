@@ -14,6 +14,30 @@
 using namespace flotsam;
 using namespace flotsam::testing_cases;
 
+namespace {
+
+// Runs a scene of tests/data into dir; fails the test when the run fails.
+void run_test_scene(const std::string& name, const fs::path& dir) {
+  std::string err;
+  ASSERT_EQ(run_flotsam("run " + (kSource / "tests/data" / name).string() + " -o " +
+                            dir.string() + " --quiet",
+                        &err),
+            0)
+      << err;
+}
+
+// The mean of a bodies.csv column over the rows whose time passes `keep`, and how many.
+template <class Keep>
+std::pair<double, int> mean_where(const Series& column, Keep keep) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& [t, value] : column)
+    if (keep(t)) sum += value, ++n;
+  return {n > 0 ? sum / n : 0.0, n};
+}
+
+}  // namespace
+
 // The gate lifts at 0.11 m/s from t = 0.2 s: its height must be the script's to round-off, and
 // the water (front probe: the most downstream fluid particle) must stay behind its upstream face
 // (x = 0.30) until it lifts, then pass under it.
@@ -43,28 +67,13 @@ TEST(BodyCases, GateFollowsItsScriptAndHoldsTheWater) {
 // the same excess of fluid resistance. Enable it once the coupling is right.
 TEST(BodyCases, DISABLED_LightSquareGetsThePotentialFlowAddedMass) {
   const fs::path dir = fresh_dir("rising-square");
-  std::string err;
-  ASSERT_EQ(run_flotsam("run " + (kSource / "tests/data/rising-square-2d.yaml").string() + " -o " +
-                            dir.string() + " --quiet",
-                        &err),
-            0)
-      << err;
+  run_test_scene("rising-square-2d.yaml", dir);
   const Series vz = read_body_column(dir / "bodies.csv", "square", "vz");
   ASSERT_GT(vz.size(), 10u);
   const double a0 = vz.back().second / vz.back().first;
   const double s = 0.05, rho = 1000.0, rho_b = 500.0, g = 9.81;
   const double expected = (rho - rho_b) * g * s * s / (rho_b * s * s + 4.754 * rho * s * s / 4);
   EXPECT_NEAR(a0, expected, 0.2 * expected);
-}
-
-// Runs a scene of tests/data into dir; fails the test when the run fails.
-void run_test_scene(const std::string& name, const fs::path& dir) {
-  std::string err;
-  ASSERT_EQ(run_flotsam("run " + (kSource / "tests/data" / name).string() + " -o " +
-                            dir.string() + " --quiet",
-                        &err),
-            0)
-      << err;
 }
 
 // Where the water must move with the body, the coupling must move it: a piston accelerating a
@@ -74,13 +83,11 @@ void run_test_scene(const std::string& name, const fs::path& dir) {
 TEST(BodyCases, PistonCarriesTheWaterColumn) {
   const fs::path dir = fresh_dir("piston");
   run_test_scene("piston-2d.yaml", dir);
-  double sum = 0.0;
-  int n = 0;
-  for (const auto& [t, fz] : read_body_column(dir / "bodies.csv", "piston", "fz_fluid"))
-    if (t >= 0.03 && t < 0.15) sum += fz, ++n;
+  const auto [mean, n] = mean_where(read_body_column(dir / "bodies.csv", "piston", "fz_fluid"),
+                                    [](double t) { return t >= 0.03 && t < 0.15; });
   ASSERT_GT(n, 20);
   const double expected = -1000.0 * (9.81 + 2.0) * 0.3 * 0.2;
-  EXPECT_NEAR(sum / n, expected, 0.02 * std::abs(expected));
+  EXPECT_NEAR(mean, expected, 0.02 * std::abs(expected));
 }
 
 // Free slip: a disc spinning at 2 rad/s (rim speed 0.1 m/s) drags no water and feels no torque.
@@ -89,12 +96,10 @@ TEST(BodyCases, PistonCarriesTheWaterColumn) {
 TEST(BodyCases, SpinningDiscLeavesTheWaterStill) {
   const fs::path dir = fresh_dir("disc");
   run_test_scene("spinning-disc-2d.yaml", dir);
-  double sum = 0.0;
-  int n = 0;
-  for (const auto& [t, my] : read_body_column(dir / "bodies.csv", "disc", "my_fluid"))
-    if (t > 0.05) sum += my, ++n;
+  const auto [mean, n] = mean_where(read_body_column(dir / "bodies.csv", "disc", "my_fluid"),
+                                    [](double t) { return t > 0.05; });
   ASSERT_GT(n, 20);
-  EXPECT_LT(std::abs(sum / n), 0.005);
+  EXPECT_LT(std::abs(mean), 0.005);
 }
 
 // Floating face-up is unstable for a cube of relative density 0.5 (metacentric height < 0): at
