@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "flotsam/body/body_particles.hpp"
 #include "flotsam/geometry/mass_properties.hpp"
@@ -10,13 +9,6 @@
 
 namespace flotsam {
 namespace {
-
-std::string point_text(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
 
 bool inside_bounds(const Box& b, const Vec3& p, double margin, int dim) {
   for (int k = 0; k < 3; ++k) {
@@ -83,7 +75,7 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
         }
       }
       for (const BodyModel& other : setup.bodies) {
-        if (&other == &b || !inside_bounds(other.mesh.bounds(), p, 0.0, dim)) continue;
+        if (&other == &b || !inside_bounds(other.bounds, p, 0.0, dim)) continue;
         if (body_contains(other, p, dim))
           throw InputError(scene.bodies[&b - setup.bodies.data()].where,
                            "body '" + b.name + "' starts inside body '" + other.name +
@@ -97,12 +89,12 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
 }  // namespace
 
 bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim) {
-  if (!inside_bounds(body.mesh.bounds(), p, margin, dim)) return false;
+  if (!inside_bounds(body.bounds, p, margin, dim)) return false;
   return body_contains(body, p, dim) || distance_to_surface(body, p, dim) < margin;
 }
 
 double depth_inside(const BodyModel& body, const Vec3& p, int dim) {
-  if (!inside_bounds(body.mesh.bounds(), p, 0.0, dim) || !body_contains(body, p, dim)) return 0.0;
+  if (!inside_bounds(body.bounds, p, 0.0, dim) || !body_contains(body, p, dim)) return 0.0;
   return distance_to_surface(body, p, dim);
 }
 
@@ -118,6 +110,7 @@ BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double dep
     b.kinematic = spec.motion == BodyMotion::Kinematic;
     b.mesh = import_checked_mesh(spec.mesh, spec.where, /*allow_open=*/false);
     place_mesh(b.mesh, spec.scale, spec.orientation, spec.position);
+    b.bounds = b.mesh.bounds();
     if (dim == 2) b.outline = cross_section_y0(b.mesh);
     set_mass_properties(spec, dim, b);
     b.linear_free = spec.linear_free;

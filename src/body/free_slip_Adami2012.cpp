@@ -61,11 +61,14 @@ std::vector<BodyLoad> body_loads(const FluidConstants& k, const BodyParticleMode
 void add_body_safety_reaction(const FluidConstants& k, const BodyParticleModel& model,
                               const std::vector<BodyKinematics>& kin, const SolidParticles& s,
                               const NeighbourGrid& solid_grid, const NeighbourGrid& fluid_grid,
-                              FluidParticles& f, std::vector<BodyLoad>& loads) {
+                              FluidParticles& f, std::vector<BodyLoad>& loads,
+                              SafetyScratch& scratch) {
   const std::size_t n = f.size();
   const double support2 = 4.0 * k.h * k.h, reach = 0.25 * k.dx;
-  std::vector<Vec3> reaction(n, Vec3::Zero());
-  std::vector<std::int32_t> pushed_by(n, -1);  // the surface particle that pushed, or -1
+  std::vector<Vec3>& reaction = scratch.push;
+  std::vector<std::int32_t>& pushed_by = scratch.pushed_by;
+  reaction.resize(n);
+  pushed_by.assign(n, -1);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::array<NeighbourGrid::Range, 9> rows;

@@ -15,6 +15,13 @@ std::string SourceLocation::describe() const {
   return s.str();
 }
 
+std::string point_text(const Vec3& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
 InputError::InputError(SourceLocation where, const std::string& what)
     : std::runtime_error(where.describe().empty() ? what : where.describe() + ": " + what),
       where_(std::move(where)) {}

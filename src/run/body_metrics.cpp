@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "flotsam/core/errors.hpp"
 #include "flotsam/run/plots.hpp"
@@ -19,13 +18,6 @@ SourceLocation validation_key(const Scene& scene, const std::string& key) {
   return SourceLocation{scene.file.string(), 0, 0, "validation." + key};
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream s(line);
-  for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-  return cells;
-}
-
 // Every row of one body in bodies.csv, as named columns.
 std::vector<std::vector<double>> read_body_rows(const std::filesystem::path& file,
                                                 const std::string& body,
@@ -34,10 +26,10 @@ std::vector<std::vector<double>> read_body_rows(const std::filesystem::path& fil
   if (!in) throw std::runtime_error("no bodies.csv in " + file.parent_path().string());
   std::string line;
   std::getline(in, line);
-  header = split(line);
+  header = csv_cells(line);
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = csv_cells(line);
     if (cells.size() != header.size() || cells[1] != body) continue;
     std::vector<double> row(cells.size(), 0.0);
     for (std::size_t k = 0; k < cells.size(); ++k)

@@ -24,6 +24,13 @@ Series read_two_columns(const std::filesystem::path& file) {
   return out;
 }
 
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+  return cells;
+}
+
 Series read_probe(const std::filesystem::path& file, const std::string& quantity,
                   const std::string& probe) {
   std::ifstream in(file);
@@ -32,9 +39,7 @@ Series read_probe(const std::filesystem::path& file, const std::string& quantity
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    const std::vector<std::string> cells = csv_cells(line);
     if (cells.size() == 4 && cells[2] == quantity && (probe.empty() || cells[1] == probe))
       out.emplace_back(std::stod(cells[0]), std::stod(cells[3]));
   }

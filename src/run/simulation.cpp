@@ -26,11 +26,14 @@ KernelShape base_shape(KernelKind k) {
   return k == KernelKind::WendlandC2 ? KernelShape::WendlandC2 : KernelShape::CubicSpline;
 }
 
-std::string where_text(const Vec3& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
+// A kinematic body's motion at one time, as the body particles follow it.
+BodyKinematics kinematics_of(const ScriptedMotion& m) {
+  BodyKinematics kin;
+  kin.centre = m.pose.centre;
+  kin.rotation = m.pose.rotation.toRotationMatrix();
+  kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
+  kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
+  return kin;
 }
 
 Box grown(Box b, double margin, int dim) {
@@ -72,9 +75,10 @@ Simulation::Simulation(const Scene& scene) {
   const bool bodies = !model_.bodies.bodies.empty();
   std::vector<std::string>& st = model_.stages;
   st.push_back("neighbour-grid");
-  if (bodies) st.insert(st.end(), {"rigid-step-bullet", "body-particles"});
-  if (bodies) st.push_back("body-pressure");
-  else if (state_.solids.size() > 0) st.push_back("particle-wall-pressure");
+  if (bodies)
+    st.insert(st.end(), {"rigid-step-bullet", "body-particles", "body-pressure"});
+  else if (state_.solids.size() > 0)
+    st.push_back("particle-wall-pressure");
   st.push_back("fluid-rates");
   if (model_.walls) st.push_back("semi-analytic-frontiers");
   if (bodies) st.push_back("body-loads");
@@ -118,14 +122,7 @@ void Simulation::build_bodies() {
     kin.centre = b.centre;
     kin.velocity = b.velocity;
     kin.angular_velocity = b.angular_velocity;
-    if (b.script) {
-      const ScriptedMotion m = b.script->at(state_.t);
-      kin.centre = m.pose.centre;
-      kin.rotation = m.pose.rotation.toRotationMatrix();
-      kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
-      kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
-    }
-    state_.body_kinematics.push_back(kin);
+    state_.body_kinematics.push_back(b.script ? kinematics_of(b.script->at(state_.t)) : kin);
     state_.bullet_states.push_back(state_.world->state(static_cast<int>(&b - setup.bodies.data())));
     std::ostringstream note;
     note << "body '" << b.name << "': " << (b.kinematic ? "kinematic" : "dynamic") << ", "
@@ -161,11 +158,7 @@ void Simulation::advance_bodies(double dt) {
       const ScriptedMotion m = bodies[i].script->at(t_next);
       world.set_kinematic_target(id, {m.pose.centre, m.pose.rotation, m.velocity,
                                       m.angular_velocity});
-      BodyKinematics& kin = state_.body_kinematics[i];
-      kin.centre = m.pose.centre;
-      kin.rotation = m.pose.rotation.toRotationMatrix();
-      kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
-      kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
+      state_.body_kinematics[i] = kinematics_of(m);
     } else {
       const BodyLoad& load = state_.body_loads[i];
       // The first step is a half kick (Bullet adds the whole m g, so take half of it back),
@@ -195,7 +188,7 @@ void Simulation::advance_bodies(double dt) {
       std::ostringstream s;
       s << "body '" << bodies[i].name << "' reached a non-finite state at t = " << t_next
         << " s (step " << state_.steps << "); the fluid force on it was "
-        << where_text(state_.body_loads[i].force)
+        << point_text(state_.body_loads[i].force)
         << " N. Lower time.cfl, or refine resolution.dx";
       throw UnstableRun(s.str());
     }
@@ -211,12 +204,12 @@ void Simulation::sort_solids() {
     std::ostringstream m;
     if (s.body[outside] >= 0) {
       m << "body '" << model_.bodies.bodies[s.body[outside]].name
-        << "' left the domain: its particle reached " << where_text(p) << " at t = " << state_.t
-        << " s (step " << state_.steps << "); the domain is " << where_text(model_.domain.min)
-        << " - " << where_text(model_.domain.max) << ". Enlarge 'domain' if it really goes there";
+        << "' left the domain: its particle reached " << point_text(p) << " at t = " << state_.t
+        << " s (step " << state_.steps << "); the domain is " << point_text(model_.domain.min)
+        << " - " << point_text(model_.domain.max) << ". Enlarge 'domain' if it really goes there";
       throw UnstableRun(m.str());
     }
-    m << "a wall particle at " << where_text(p) << " lies outside the domain: enlarge 'domain'";
+    m << "a wall particle at " << point_text(p) << " lies outside the domain: enlarge 'domain'";
     throw InputError(SourceLocation{model_.scene.file.string(), 0, 0, "domain"}, m.str());
   }
   s.permute(order);
@@ -267,7 +260,7 @@ void Simulation::build_frontiers() {
     if (outside >= 0)
       throw InputError(SourceLocation{scene.file.string(), 0, 0, "domain"},
                        "a wall particle at " +
-                           where_text({state_.solids.x[outside], state_.solids.y[outside],
+                           point_text({state_.solids.x[outside], state_.solids.y[outside],
                                        state_.solids.z[outside]}) +
                            " lies outside the domain: enlarge 'domain'");
     state_.solids.permute(order);
@@ -337,10 +330,10 @@ void Simulation::sort_particles() {
   if (outside >= 0) {
     std::ostringstream s;
     s << "fluid particle " << f.id[outside] << " left the domain at "
-      << where_text(f.position(outside)) << " at t = " << state_.t << " s (step "
-      << state_.steps << ") with velocity " << where_text(f.velocity(outside))
-      << "; the domain is " << where_text(model_.domain.min) << " - "
-      << where_text(model_.domain.max)
+      << point_text(f.position(outside)) << " at t = " << state_.t << " s (step "
+      << state_.steps << ") with velocity " << point_text(f.velocity(outside))
+      << "; the domain is " << point_text(model_.domain.min) << " - "
+      << point_text(model_.domain.max)
       << ". If the flow really leaves it, enlarge 'domain'; if the particle went through a "
          "wall, lower time.cfl or refine resolution.dx";
     throw UnstableRun(s.str());
@@ -388,7 +381,7 @@ void Simulation::evaluate_rates() {
         body_loads(model_.k, model_.bodies.particles, state_.body_kinematics, state_.solids);
     add_body_safety_reaction(model_.k, model_.bodies.particles, state_.body_kinematics,
                              state_.solids, state_.solid_grid, state_.grid, state_.fluid,
-                             state_.body_loads);
+                             state_.body_loads, state_.safety);
   }
 }
 
@@ -490,8 +483,8 @@ void Simulation::check_state() const {
   }
   auto report = [&](long i, const std::string& what, const std::string& advice) {
     std::ostringstream s;
-    s << what << " at fluid particle " << f.id[i] << ", position " << where_text(f.position(i))
-      << ", velocity " << where_text(f.velocity(i)) << ", density " << f.rho[i] << " kg/m3, at t = "
+    s << what << " at fluid particle " << f.id[i] << ", position " << point_text(f.position(i))
+      << ", velocity " << point_text(f.velocity(i)) << ", density " << f.rho[i] << " kg/m3, at t = "
       << state_.t << " s (step " << state_.steps << ", dt = " << state_.dt << " s). " << advice;
     throw UnstableRun(s.str());
   };

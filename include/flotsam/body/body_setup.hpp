@@ -23,6 +23,7 @@ struct BodyModel {
   std::string name;
   bool kinematic = false;
   TriangleMesh mesh;              // world coordinates at set-up, closed, outward
+  Box bounds;                     // the mesh's, kept: the watchdog tests every fluid particle
   std::vector<Segment> outline;   // 2D: the mesh's y = 0 cross-section
   double volume = 0.0;            // m3 (2D: m2, per metre of length)
   double mass = 0.0;              // kg (2D: kg/m); 0 for kinematic bodies

@@ -6,6 +6,7 @@
 // and the acceleration a_s of eq. (14); after the rates, the pressures p_s of the surface
 // particles are summed into the force and moment on the body (eq. 7-8).
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "flotsam/body/body_setup.hpp"
@@ -53,9 +54,14 @@ std::vector<BodyLoad> body_loads(const FluidConstants& k, const BodyParticleMode
 // its moment. It never acts in a resolved flow; near a free surface, where the pressures that keep
 // fluid out of a body vanish, it keeps a particle from slipping into a body's edge. d is measured
 // to the surface point of the nearest surface particle within the support.
+struct SafetyScratch {  // per fluid particle, kept between steps to avoid allocating in the step
+  std::vector<Vec3> push;                // the reaction's acceleration
+  std::vector<std::int32_t> pushed_by;   // the solid particle that pushed, or -1
+};
 void add_body_safety_reaction(const FluidConstants& k, const BodyParticleModel& model,
                               const std::vector<BodyKinematics>& kin, const SolidParticles& solids,
                               const NeighbourGrid& solid_grid, const NeighbourGrid& fluid_grid,
-                              FluidParticles& fluid, std::vector<BodyLoad>& loads);
+                              FluidParticles& fluid, std::vector<BodyLoad>& loads,
+                              SafetyScratch& scratch);
 
 }  // namespace flotsam

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "flotsam/core/types.hpp"
+
 namespace flotsam {
 
 // Where in an input file something was found. line is 1-based; 0 means "unknown".
@@ -16,6 +18,9 @@ struct SourceLocation {
   // "scene.yaml:12:5 (frontiers.0.kind)", leaving out what is unknown.
   std::string describe() const;
 };
+
+// A point as messages show it: "(x, y, z)", 6 significant digits.
+std::string point_text(const Vec3& p);
 
 // Bad input: a scene, a mesh or an option. Exit code 2.
 class InputError : public std::runtime_error {

@@ -17,6 +17,9 @@ Series read_two_columns(const std::filesystem::path& file);
 Series read_probe(const std::filesystem::path& file, const std::string& quantity,
                   const std::string& probe = "");
 
+// The comma-separated cells of one line of a CSV output (no quoting: flotsam's own columns).
+std::vector<std::string> csv_cells(const std::string& line);
+
 // Linear interpolation, held constant beyond the ends.
 double interpolate(const Series& s, double t);
 

@@ -73,6 +73,7 @@ struct State {
   std::vector<BodyLoad> body_loads;             // from the fluid, at t (eq. 7-8)
   std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
+  SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
   std::vector<std::uint32_t> order;
