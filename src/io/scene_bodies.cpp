@@ -11,28 +11,34 @@ namespace {
 
 // `free: [x, z, ry]`: the motions a body may have; the rest are locked (a drop test held
 // vertical, a 2D body in its plane).
+struct Motion {
+  const char* word;
+  bool angular;
+  int axis;
+  bool in_2d;  // a 2D body moves in x-z and turns about y only
+};
+constexpr Motion kMotions[] = {{"x", false, 0, true},  {"y", false, 1, false},
+                               {"z", false, 2, true},  {"rx", true, 0, false},
+                               {"ry", true, 1, true},  {"rz", true, 2, false}};
+
 void read_free(const Field& f, int dimensions, BodySpec& spec) {
-  if (dimensions == 2) {
-    spec.linear_free = Vec3(1, 0, 1);
-    spec.angular_free = Vec3(0, 1, 0);
-  }
-  if (!f.exists()) return;
-  const std::vector<std::string> words = dimensions == 2
-                                             ? std::vector<std::string>{"x", "z", "ry"}
-                                             : std::vector<std::string>{"x", "y", "z", "rx", "ry", "rz"};
+  std::vector<std::string> words;
+  for (const Motion& m : kMotions)
+    if (dimensions == 3 || m.in_2d) words.push_back(m.word);
+  const bool listed = f.exists();
   spec.linear_free = spec.angular_free = Vec3::Zero();
+  for (const Motion& m : kMotions)  // the default: every motion of the body's dimensions
+    if (!listed && (dimensions == 3 || m.in_2d))
+      (m.angular ? spec.angular_free : spec.linear_free)[m.axis] = 1.0;
   for (const Field& item : f.items()) {
     const std::string w = item.text();
-    const std::size_t k = w.size() == 1 ? std::string("xyz").find(w[0]) : std::string::npos;
-    const std::size_t r =
-        w.size() == 2 && w[0] == 'r' ? std::string("xyz").find(w[1]) : std::string::npos;
-    bool allowed = false;
-    for (const std::string& a : words) allowed = allowed || a == w;
-    if (!allowed)
+    const Motion* found = nullptr;
+    for (const Motion& m : kMotions)
+      if (w == m.word && (dimensions == 3 || m.in_2d)) found = &m;
+    if (!found)
       item.fail("'" + w + "' is not a motion of a " + std::to_string(dimensions) + "D body; " +
                 suggest(w, words, "motions"));
-    if (k != std::string::npos) spec.linear_free[static_cast<int>(k)] = 1.0;
-    if (r != std::string::npos) spec.angular_free[static_cast<int>(r)] = 1.0;
+    (found->angular ? spec.angular_free : spec.linear_free)[found->axis] = 1.0;
   }
 }
 
