@@ -38,7 +38,8 @@ file(GLOB_RECURSE FLOTSAM_SOURCES CONFIGURE_DEPENDS
 
 add_library(flotsam_lib STATIC ${FLOTSAM_SOURCES})
 set_target_properties(flotsam_lib PROPERTIES OUTPUT_NAME flotsam)
-target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${BULLET_INCLUDE_DIR}
+target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include
+  SYSTEM PUBLIC ${BULLET_INCLUDE_DIR}
   PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(flotsam_lib PUBLIC BT_USE_DOUBLE_PRECISION
   PRIVATE ${HDF5_DEFINITIONS} FLOTSAM_VERSION="${PROJECT_VERSION}")

@@ -461,9 +461,9 @@ TEST(SceneErrors, BodiesAreChecked) {
         "bodies.0.inertia", "symmetric");
 }
 
-TEST(SceneErrors, ImpactModelsNotYetBuiltAreRefused) {
-  expect_error(minimal({}, {"impact: {model: bullet}"}), 7, "impact.model",
-               {"not simulated by this version", "impact.model: none"});
+TEST(SceneErrors, ImpactRestitutionAboveOneAndOddBodySpacingsAreRefused) {
+  expect_error(minimal({}, {"impact: {model: bullet, restitution: 1.2}"}), 7, "impact.restitution",
+               {"create energy", "0 to 1"});
   expect_error(minimal({{3, "resolution: {dx: 0.02, body_dx_ratio: 20}"}}), 3,
                "resolution.body_dx_ratio", {"[0.5, 8]"});
 }

@@ -8,6 +8,7 @@
 #include "flotsam/core/errors.hpp"
 #include "flotsam/io/scene.hpp"
 #include "flotsam/run/bench.hpp"
+#include "flotsam/run/compare_impact.hpp"
 #include "flotsam/run/runner.hpp"
 #include "flotsam/run/simulation.hpp"
 #include "flotsam/run/validation.hpp"
@@ -87,6 +88,14 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("--levels", vopt.levels, "run only the first N resolutions");
   validate_cmd->add_flag("--quiet", quiet, "no progress bar");
 
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare-impact", "run a scene with the paper's impact model and with Bullet's contacts");
+  compare_cmd->add_option("scene", scene_file, "scene file (YAML)")->required();
+  compare_cmd->add_option("-o,--out", out_dir, "output directory");
+  compare_cmd->add_option("--set", sets, "override a scene key for both runs: KEY=VALUE");
+  compare_cmd->add_option("--threads", threads, "OpenMP threads");
+  compare_cmd->add_flag("--quiet", quiet, "no progress bar");
+
   BenchOptions bopt;
   CLI::App* bench_cmd = app.add_subcommand("bench", "fluid-step throughput on this machine");
   bench_cmd->add_option("--particles", bopt.particles, "about this many fluid particles");
@@ -110,6 +119,7 @@ int main(int argc, char** argv) {
       vopt.overrides = parse_overrides(sets);
       return validate_case(case_dir, vopt);
     }
+    if (*compare_cmd) return compare_impact(scene_file, {opt, parse_overrides(sets)});
     if (*bench_cmd) {
       std::cout << bench_json(run_bench(bopt)) << std::endl;
       return 0;

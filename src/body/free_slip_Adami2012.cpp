@@ -1,5 +1,6 @@
 #include "flotsam/body/free_slip_Adami2012.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -42,14 +43,18 @@ std::vector<BodyLoad> body_loads(const FluidConstants& k, const BodyParticleMode
   for (std::size_t j = 0; j < s.size(); ++j) {
     const std::int32_t m = s.source[j];
     if (m < 0 || model.area[m] == 0.0) continue;  // walls and interior particles
+    // A dry particle (no fluid in its support, or only fluid in tension: p_s = 0, see eq. (14))
+    // carries no pressure: the extrapolation below is the fluid's, and without fluid it would put
+    // a spurious -rho g dx_s/2 on every dry upward face (and a push under an impact's a_s).
+    if (!(s.p[j] > 0.0)) continue;
     const BodyKinematics& b = kin[model.body[m]];
     const Vec3 n_s(s.nx[j], s.ny[j], s.nz[j]);
     const Vec3 a_s(s.ax[j], s.ay[j], s.az[j]);
     const Vec3 x_s(s.x[j], s.y[j], s.z[j]);
     const Vec3 r_surface = b.rotation * model.surface_offset[m];
     const Vec3 x_surface = b.centre + r_surface;
-    const double p_surface =
-        s.p[j] + k.rho_ref * (k.g - a_s).dot(n_s) * (x_surface - x_s).dot(n_s);
+    const double p_surface = std::max(
+        0.0, s.p[j] + k.rho_ref * (k.g - a_s).dot(n_s) * (x_surface - x_s).dot(n_s));
     const Vec3 force = p_surface * model.area[m] * n_s;  // n_s into the solid: the push on it
     BodyLoad& load = loads[model.body[m]];
     load.force += force;                                  // eq. (7)

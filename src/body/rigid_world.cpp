@@ -12,7 +12,10 @@
 // maxSubSteps = 0 means exactly one internal step and no motion-state interpolation.
 #include "flotsam/body/rigid_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btEmptyShape.h>
+#include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
+#include <BulletCollision/Gimpact/btGImpactShape.h>
 #include <LinearMath/btTransformUtil.h>  // ANGULAR_MOTION_THRESHOLD
 #include <btBulletDynamicsCommon.h>
 
@@ -139,6 +142,48 @@ BodyFrame body_frame(const RigidBodySpec& spec) {
   return frame;
 }
 
+// Whether every vertex lies behind (or on) the plane of every triangle: a closed outward mesh is
+// then convex, and Bullet may collide it as a hull.
+bool is_convex(const TriangleMesh& mesh) {
+  const Box b = mesh.bounds();
+  const double tol = 1e-9 * (b.max - b.min).norm();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Vec3 n = mesh.normal(static_cast<int>(t));
+    const Vec3 a = mesh.corner(static_cast<int>(t), 0);
+    for (const Vec3& v : mesh.vertices)
+      if ((v - a).dot(n) > tol) return false;
+  }
+  return true;
+}
+
+// Bullet collides hulls against hulls by separating axes and polygon clipping on the polyhedron
+// itself (m_enableSatConvex with polyhedral features): a face landing flat on a face gets its
+// whole contact patch in the step it touches. (With GJK alone, one point per step: the first
+// corner to touch takes the whole impulse and a flat impact turns into a spin.) The margin only
+// pads GJK's distance queries, outward; its default (0.04 m) is sized for game objects.
+// `points` are in the Bullet body frame.
+std::unique_ptr<btConvexHullShape> hull_shape(const std::vector<Vec3>& points, double margin,
+                                              const std::string& who) {
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (const Vec3& p : points) shape->addPoint(to_bt(p), false);
+  shape->recalcLocalAabb();
+  shape->setMargin(margin);
+  if (!shape->initializePolyhedralFeatures())
+    throw InputError(who + ": its mesh has no volume that Bullet can collide (flat or degenerate)");
+  return shape;
+}
+
+// The contact materials combine by the smaller value, so that a frontier (given 1) leaves the
+// scene's restitution and friction as they are and two bodies keep them too (Bullet's default
+// product would square them). These callbacks are global in Bullet; every world of flotsam sets
+// the same stateless functions.
+btScalar smaller_restitution(const btCollisionObject* a, const btCollisionObject* b) {
+  return std::min(a->getRestitution(), b->getRestitution());
+}
+btScalar smaller_friction(const btCollisionObject* a, const btCollisionObject* b) {
+  return std::min(a->getFriction(), b->getFriction());
+}
+
 }  // namespace
 
 struct RigidWorld::Impl {
@@ -146,6 +191,7 @@ struct RigidWorld::Impl {
     std::string name;
     bool kinematic = false;
     Mat3 setup_axes = Mat3::Identity();  // P0: the Bullet body axes at set-up (columns, world)
+    std::unique_ptr<btTriangleMesh> triangles;   // for a concave shape (GImpact) only
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<TargetMotionState> motion_state;  // kinematic bodies only
     std::unique_ptr<btRigidBody> rigid;
@@ -161,14 +207,21 @@ struct RigidWorld::Impl {
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> world;
   std::vector<Body> bodies;
+  ContactSettings contacts;
+  struct Frontier {
+    std::unique_ptr<btConvexHullShape> shape;
+    std::unique_ptr<btCollisionObject> object;
+  };
+  std::vector<Frontier> frontiers;
 
-  explicit Impl(const Vec3& gravity)
+  explicit Impl(const Vec3& gravity, const ContactSettings& contact_settings)
       : configuration(std::make_unique<btDefaultCollisionConfiguration>()),
         dispatcher(std::make_unique<btCollisionDispatcher>(configuration.get())),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         solver(std::make_unique<btSequentialImpulseConstraintSolver>()),
         world(std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
-                                                        solver.get(), configuration.get())) {
+                                                        solver.get(), configuration.get())),
+        contacts(contact_settings) {
     world->setGravity(to_bt(gravity));  // before any body: addRigidBody copies it into each
     // Determinism (5.6): no random constraint order, a fixed seed, overlapping pairs sorted.
     world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
@@ -176,11 +229,28 @@ struct RigidWorld::Impl {
     world->getDispatchInfo().m_deterministicOverlappingPairs = true;
     // Irrelevant with maxSubSteps = 0, stated so that no interpolated pose can appear.
     world->setLatencyMotionStateInterpolation(false);
+    if (contacts.enabled) {
+      btContactSolverInfo& info = world->getSolverInfo();
+      // Bullet applies restitution only above 0.2 m/s of approach: slow impacts (the paper's
+      // 0.1 m/s) would stick. Below 1 mm/s a body is resting, not impacting.
+      info.m_restitutionVelocityThreshold = 1e-3;
+      // Penetration is always undone by split impulses (position only), never by Baumgarte's
+      // velocity bias, which would add energy to an elastic rebound.
+      info.m_splitImpulse = 1;
+      info.m_splitImpulsePenetrationThreshold = 0.0;
+      // Separating-axis tests and polygon clipping for hulls (with their polyhedral features, see
+      // hull_shape) against hulls and triangles: whole contact patches in one step.
+      world->getDispatchInfo().m_enableSatConvex = true;
+      btGImpactCollisionAlgorithm::registerAlgorithm(dispatcher.get());
+      gCalculateCombinedRestitutionCallback = &smaller_restitution;
+      gCalculateCombinedFrictionCallback = &smaller_friction;
+    }
   }
 
   // The world's destructor walks its collision objects: take them out while they still exist.
   ~Impl() {
     for (Body& body : bodies) world->removeRigidBody(body.rigid.get());
+    for (Frontier& f : frontiers) world->removeCollisionObject(f.object.get());
   }
 
   Body& at(int index) {
@@ -199,8 +269,11 @@ const Vec3& checked_gravity(const Vec3& gravity) {
 }
 }  // namespace
 
-RigidWorld::RigidWorld(const Vec3& gravity)
-    : impl_(std::make_unique<Impl>(checked_gravity(gravity))) {}
+RigidWorld::RigidWorld(const Vec3& gravity, const ContactSettings& contacts)
+    : impl_(std::make_unique<Impl>(checked_gravity(gravity), contacts)) {
+  if (contacts.enabled && !(contacts.margin > 0.0 && std::isfinite(contacts.margin)))
+    throw std::invalid_argument("RigidWorld: the collision margin must be positive");
+}
 RigidWorld::~RigidWorld() = default;
 RigidWorld::RigidWorld(RigidWorld&&) noexcept = default;
 RigidWorld& RigidWorld::operator=(RigidWorld&&) noexcept = default;
@@ -211,14 +284,41 @@ int RigidWorld::add_body(const RigidBodySpec& spec) {
   body.name = spec.name;
   body.kinematic = spec.kinematic;
 
-  // Collision shape. Contacts are a later module; until then a shape with nothing to collide and a
-  // collision mask of 0 (below), so the broadphase never forms a pair and no narrow phase runs.
-  // To plug contacts in: build the body's shape in set-up coordinates (world axes, origin at the
-  // centre of mass), wrap it in a btCompoundShape whose child transform is the rotation P0^T
-  // (setup_axes transposed: set-up coordinates -> Bullet body coordinates, METHOD_NOTES 5.3), put
-  // that here, and give addRigidBody a real group and mask.
-  body.shape = std::make_unique<btEmptyShape>();
-  constexpr int kNoContacts = 0;
+  // The Bullet body frame: the principal frame for dynamic bodies, the set-up attitude itself for
+  // kinematic ones (their targets are given in those terms).
+  const BodyFrame frame = spec.kinematic ? BodyFrame{} : body_frame(spec);
+  body.setup_axes = frame.axes;
+
+  // Collision shape. Without contacts, a shape with nothing to collide and a collision mask of 0,
+  // so the broadphase never forms a pair and no narrow phase runs. With them, the body's mesh in
+  // the Bullet body frame (origin at the centre of mass, axes P0): a hull when it is convex,
+  // otherwise a GImpact mesh (Debian's Bullet has no convex decomposition).
+  int group = spec.kinematic ? btBroadphaseProxy::StaticFilter : btBroadphaseProxy::DefaultFilter;
+  int mask = 0;
+  const ContactSettings& contacts = impl_->contacts;
+  if (!contacts.enabled) {
+    body.shape = std::make_unique<btEmptyShape>();
+  } else {
+    if (spec.surface.triangles.empty())
+      throw std::invalid_argument(describe(spec.name) + "contacts need the body's surface");
+    std::vector<Vec3> points;
+    for (const Vec3& v : spec.surface.vertices)
+      points.push_back(frame.axes.transpose() * (v - spec.centre));
+    if (is_convex(spec.surface)) {
+      body.shape = hull_shape(points, contacts.margin, describe(spec.name));
+    } else {
+      body.triangles = std::make_unique<btTriangleMesh>(/*32-bit indices*/ true, false);
+      for (const Eigen::Vector3i& t : spec.surface.triangles)
+        body.triangles->addTriangle(to_bt(points[t[0]]), to_bt(points[t[1]]), to_bt(points[t[2]]));
+      auto mesh = std::make_unique<btGImpactMeshShape>(body.triangles.get());
+      mesh->setMargin(contacts.margin);
+      mesh->updateBound();
+      body.shape = std::move(mesh);
+    }
+    // Dynamic bodies meet everything; kinematic ones (gates, pistons) meet dynamic bodies only.
+    group = spec.kinematic ? btBroadphaseProxy::KinematicFilter : btBroadphaseProxy::DefaultFilter;
+    mask = spec.kinematic ? btBroadphaseProxy::DefaultFilter : btBroadphaseProxy::AllFilter;
+  }
 
   if (spec.kinematic) {
     // Mass 0 and CF_KINEMATIC_OBJECT (5.4): Bullet moves it to the motion state's pose at each
@@ -235,10 +335,8 @@ int RigidWorld::add_body(const RigidBodySpec& spec) {
     body.rigid->setActivationState(DISABLE_DEACTIVATION);
     body.target = RigidBodyState{spec.centre, Eigen::Quaterniond::Identity(), spec.velocity,
                                  spec.angular_velocity};
-    impl_->world->addRigidBody(body.rigid.get(), btBroadphaseProxy::StaticFilter, kNoContacts);
+    impl_->world->addRigidBody(body.rigid.get(), group, mask);
   } else {
-    const BodyFrame frame = body_frame(spec);
-    body.setup_axes = frame.axes;
     btRigidBody::btRigidBodyConstructionInfo info(spec.mass, nullptr, body.shape.get(),
                                                   to_bt(frame.moments));
     info.m_startWorldTransform = btTransform(to_bt(frame.axes), to_bt(spec.centre));
@@ -258,10 +356,40 @@ int RigidWorld::add_body(const RigidBodySpec& spec) {
     rigid.setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     // Otherwise it sleeps after 2 s below 0.8 m/s and 1 rad/s and ignores every load (5.2).
     rigid.setActivationState(DISABLE_DEACTIVATION);
-    impl_->world->addRigidBody(body.rigid.get(), btBroadphaseProxy::DefaultFilter, kNoContacts);
+    impl_->world->addRigidBody(body.rigid.get(), group, mask);
   }
+  body.rigid->setRestitution(contacts.restitution);
+  body.rigid->setFriction(contacts.friction);
+  body.rigid->setRollingFriction(0.0);
+  body.rigid->setSpinningFriction(0.0);
   impl_->bodies.push_back(std::move(body));
   return static_cast<int>(impl_->bodies.size() - 1);
+}
+
+void RigidWorld::add_frontier_face(const std::vector<Vec3>& polygon, const Vec3& normal,
+                                   double thickness) {
+  if (!impl_->contacts.enabled) return;  // nothing collides without contacts
+  if (polygon.size() < 3) throw std::invalid_argument("RigidWorld: a frontier face needs 3 points");
+  // A slab behind the face: the face and its copy `thickness` deeper into the wall. Bullet collides
+  // hulls with hulls by separating axes and polygon clipping, which knows which side is solid; a
+  // bare triangle does not, and a body that dips into one can be pushed out through its far side.
+  std::vector<Vec3> points = polygon;
+  for (const Vec3& p : polygon) points.push_back(p - thickness * normal);
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : points) centre += p / static_cast<double>(points.size());
+  for (Vec3& p : points) p -= centre;
+  Impl::Frontier f;
+  f.shape = hull_shape(points, impl_->contacts.margin, "frontier face");
+  f.object = std::make_unique<btCollisionObject>();
+  f.object->setCollisionShape(f.shape.get());
+  f.object->setWorldTransform(btTransform(btQuaternion::getIdentity(), to_bt(centre)));
+  f.object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  // Given 1: the combination by the smaller value leaves the scene's values (see above).
+  f.object->setRestitution(1.0);
+  f.object->setFriction(1.0);
+  impl_->world->addCollisionObject(f.object.get(), btBroadphaseProxy::StaticFilter,
+                                   btBroadphaseProxy::DefaultFilter);
+  impl_->frontiers.push_back(std::move(f));
 }
 
 void RigidWorld::set_load(int index, const Vec3& force, const Vec3& torque) {

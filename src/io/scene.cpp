@@ -256,11 +256,12 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
     scene.frontiers.push_back(read_frontier(frontiers[i], i, ctx));
   for (const Field& block : root["fluid_blocks"].items())
     scene.fluid_blocks.push_back(read_fluid_block(block, ctx));
-  if (scene.fluid_blocks.empty())
-    root["fluid_blocks"].fail(
-        "a scene needs at least one fluid block, e.g. fluid_blocks: "
-        "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
   scene.bodies = scene_yaml::read_bodies(root["bodies"], ctx.dimensions, ctx.folder);
+  // A dry scene (bodies and frontiers only: impact tests) is fine; an empty one is a mistake.
+  if (scene.fluid_blocks.empty() && scene.bodies.empty())
+    root["fluid_blocks"].fail(
+        "a scene needs at least one fluid block or one body, e.g. fluid_blocks: "
+        "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
   scene.impact = scene_yaml::read_impact(root["impact"]);
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);

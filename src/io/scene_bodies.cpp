@@ -170,12 +170,10 @@ ImpactSpec read_impact(const Field& f) {
     spec.model = f["model"].word<ImpactModel>({{"none", ImpactModel::None},
                                                {"boundary-force", ImpactModel::BoundaryForce},
                                                {"bullet", ImpactModel::Bullet}});
-  // Refused rather than ignored: a run without contacts is not the run the scene asks for.
-  if (spec.model != ImpactModel::None)
-    f["model"].fail("solid-solid impacts are not simulated by this version of flotsam yet; use "
-                    "impact.model: none (bodies then pass through walls and each other)");
   spec.restitution = f["restitution"].non_negative_or(spec.restitution);
   spec.friction = f["friction"].non_negative_or(spec.friction);
+  if (spec.restitution > 1.0)
+    f["restitution"].fail("a restitution above 1 makes impacts create energy; give 0 to 1");
   return spec;
 }
 

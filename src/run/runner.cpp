@@ -65,8 +65,9 @@ void write_probes(ProbesWriter& writer, const Simulation& sim) {
     for (const ProbeValue& v : measure_probe(probe, ctx)) writer.write(s.t, probe.name, v.quantity, v.value);
 }
 
-// One row per body: its state at t and the fluid's load on it (eq. 7-8). No contact model yet,
-// so the contact force is 0.
+// One row per body: its state at t, the fluid's load on it (eq. 7-8) and the contact force (the
+// paper's eq. 15-18 at t, or what Bullet's contacts did over the last step; 0 with impact.model
+// none).
 void write_bodies(BodiesWriter& writer, const Simulation& sim) {
   const State& s = sim.state();
   const std::vector<BodyModel>& bodies = sim.model().bodies.bodies;
@@ -80,6 +81,7 @@ void write_bodies(BodiesWriter& writer, const Simulation& sim) {
     row.angular_velocity = k.angular_velocity;
     row.fluid_force = s.body_loads[i].force;
     row.fluid_moment = s.body_loads[i].moment;
+    row.contact_force = s.contact_loads[i].force;
     writer.write(s.t, row);
   }
 }

@@ -71,20 +71,24 @@ Simulation::Simulation(const Scene& scene) {
   build_frontiers();
   build_bodies();
   build_fluid();
-  // The stages built, in step order (DESIGN.md "One step"): only what the scene needs.
+  // The stages built, in step order (DESIGN.md "One step"): only what the scene needs. A dry
+  // scene (bodies and frontiers, no fluid: the impact tests) has no fluid stage at all.
   const bool bodies = !model_.bodies.bodies.empty();
+  model_.dry = state_.fluid.size() == 0;
+  const bool wet = !model_.dry;
   std::vector<std::string>& st = model_.stages;
-  st.push_back("neighbour-grid");
-  if (bodies)
-    st.insert(st.end(), {"rigid-step-bullet", "body-particles", "body-pressure"});
-  else if (state_.solids.size() > 0)
+  if (wet) st.push_back("neighbour-grid");
+  if (bodies) st.push_back(rigid_stage());
+  if (bodies && wet) st.insert(st.end(), {"body-particles", "body-pressure"});
+  else if (wet && state_.solids.size() > 0)
     st.push_back("particle-wall-pressure");
-  st.push_back("fluid-rates");
-  if (model_.walls) st.push_back("semi-analytic-frontiers");
-  if (bodies) st.push_back("body-loads");
+  if (wet) st.push_back("fluid-rates");
+  if (wet && model_.walls) st.push_back("semi-analytic-frontiers");
+  if (bodies && wet) st.push_back("body-loads");
+  if (state_.contacts) st.push_back("impact-boundary-force");
   st.insert(st.end(), {"integrate", "watchdog"});
 
-  if (bodies) sort_solids();
+  if (bodies && wet) sort_solids();
   sort_particles();
   predict(0.0);
   evaluate_rates();
@@ -101,11 +105,22 @@ void Simulation::build_bodies() {
   // Body particles reach 2h under the surface: every fluid particle in the support of a
   // surface particle then sees a full solid (METHOD.md section 3).
   model_.bodies = flotsam::build_bodies(scene, all_walls, 2.0 * k.h);
-  model_.acceleration_cap = 10.0 * k.g.norm();
+  // Without gravity (dry impact tests) there is no scale for a cap, and no fluid to need one.
+  model_.acceleration_cap =
+      k.g.norm() > 0.0 ? 10.0 * k.g.norm() : std::numeric_limits<double>::infinity();
   const BodySetup& setup = model_.bodies;
   const BodyParticleModel& pm = setup.particles;
 
-  state_.world = std::make_unique<RigidWorld>(k.g);
+  ContactSettings contacts;
+  if (scene.impact.model == ImpactModel::Bullet) {
+    contacts.enabled = model_.bullet_contacts = true;
+    contacts.restitution = scene.impact.restitution;
+    contacts.friction = scene.impact.friction;
+    // Hulls collide by polygon clipping on their own faces; the margin only pads Bullet's
+    // distance queries: a hundredth of the body-particle spacing.
+    contacts.margin = 0.01 * scene.body_dx();
+  }
+  state_.world = std::make_unique<RigidWorld>(k.g, contacts);
   for (const BodyModel& b : setup.bodies) {
     RigidBodySpec spec;
     spec.name = b.name;
@@ -117,6 +132,7 @@ void Simulation::build_bodies() {
     spec.angular_velocity = b.angular_velocity;
     spec.linear_factor = b.linear_free;
     spec.angular_factor = b.angular_free;
+    if (contacts.enabled) spec.surface = b.mesh;
     state_.world->add_body(spec);
     BodyKinematics kin;
     kin.centre = b.centre;
@@ -133,7 +149,32 @@ void Simulation::build_bodies() {
            << (k.dim == 2 ? " m2" : " m3");
     model_.setup_notes.push_back(note.str());
   }
+  if (contacts.enabled) {
+    // 2D frontiers (segments) become quads across the bodies' prisms, with room to spare.
+    double y_min = 0.0, y_max = 0.0;
+    for (const BodyModel& b : setup.bodies)
+      y_min = std::min(y_min, b.bounds.min.y() - 1.0), y_max = std::max(y_max, b.bounds.max.y() + 1.0);
+    for (const ContactFace& face : contact_faces(all_walls)) {
+      std::vector<Vec3> polygon;
+      for (const WallFace& piece : face.pieces) {
+        if (piece.c == piece.b) {
+          for (const Vec3& p : {piece.a, piece.b})
+            polygon.insert(polygon.end(), {Vec3(p.x(), y_min, p.z()), Vec3(p.x(), y_max, p.z())});
+        } else {
+          polygon.insert(polygon.end(), {piece.a, piece.b, piece.c});
+        }
+      }
+      // 2h deep: far more than a body moves in a step, and no deeper than the thinnest
+      // obstacle a scene resolves (a slab must not come out of the other side of a wall).
+      state_.world->add_frontier_face(polygon, face.normal, 2.0 * k.h);
+    }
+  }
+  if (scene.impact.model == ImpactModel::BoundaryForce) {
+    auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(), k.dim);
+    if (model->any_pair()) state_.contacts = std::move(model);
+  }
   state_.body_loads.assign(setup.bodies.size(), BodyLoad{});
+  state_.contact_loads.assign(setup.bodies.size(), BodyLoad{});
   for (std::size_t m = 0; m < pm.size(); ++m) {
     const BodyModel& b = setup.bodies[pm.body[m]];
     state_.solids.push_back(b.centre + pm.offset[m], pm.normal[m], pm.volume, 1, pm.body[m],
@@ -160,7 +201,11 @@ void Simulation::advance_bodies(double dt) {
                                       m.angular_velocity});
       state_.body_kinematics[i] = kinematics_of(m);
     } else {
-      const BodyLoad& load = state_.body_loads[i];
+      BodyLoad load = state_.body_loads[i];
+      if (state_.contacts) {
+        load.force += state_.contact_loads[i].force;
+        load.moment += state_.contact_loads[i].moment;
+      }
       // The first step is a half kick (Bullet adds the whole m g, so take half of it back),
       // which puts Bullet's velocities at half steps: a leap-frog, second order.
       if (first)
@@ -178,6 +223,13 @@ void Simulation::advance_bodies(double dt) {
     const double kick = first ? 0.5 * dt : dt;
     BodyKinematics& kin = state_.body_kinematics[i];
     kin.acceleration = (now.velocity - before.velocity) / kick;
+    if (model_.bullet_contacts) {
+      // What Bullet's contacts did: the momentum change beyond the load and gravity, along the
+      // free axes.
+      const Vec3 applied = state_.body_loads[i].force + bodies[i].mass * model_.k.g;
+      state_.contact_loads[i].force =
+          bodies[i].mass * kin.acceleration - bodies[i].linear_free.cwiseProduct(applied);
+    }
     kin.angular_acceleration = (now.angular_velocity - before.angular_velocity) / kick;
     kin.centre = now.centre;
     kin.rotation = now.rotation.toRotationMatrix();
@@ -193,6 +245,28 @@ void Simulation::advance_bodies(double dt) {
       throw UnstableRun(s.str());
     }
   }
+}
+
+// Without fluid no body particle is sorted (which is where a body leaving the domain is caught):
+// the centres are checked instead.
+void Simulation::check_bodies_in_domain() const {
+  const Box& d = model_.domain;
+  for (std::size_t b = 0; b < state_.body_kinematics.size(); ++b) {
+    const Vec3& c = state_.body_kinematics[b].centre;
+    const bool inside = model_.k.dim == 2
+                            ? c.x() >= d.min.x() && c.x() <= d.max.x() && c.z() >= d.min.z() && c.z() <= d.max.z()
+                            : (c.array() >= d.min.array()).all() && (c.array() <= d.max.array()).all();
+    if (inside) continue;
+    std::ostringstream m;
+    m << "body '" << model_.bodies.bodies[b].name << "' left the domain: its centre reached "
+      << point_text(c) << " at t = " << state_.t << " s (step " << state_.steps << "); the domain is "
+      << point_text(d.min) << " - " << point_text(d.max) << ". Enlarge 'domain' if it really goes there";
+    throw UnstableRun(m.str());
+  }
+}
+
+const char* Simulation::rigid_stage() const {
+  return model_.bullet_contacts ? "rigid-step-bullet-contacts" : "rigid-step-bullet";
 }
 
 void Simulation::sort_solids() {
@@ -358,6 +432,13 @@ void Simulation::predict(double half_dt) {
 
 void Simulation::evaluate_rates() {
   const bool bodies = !model_.bodies.bodies.empty();
+  if (model_.dry) {  // no fluid: no fluid loads, only contacts
+    if (state_.contacts) {
+      StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
+      state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads);
+    }
+    return;
+  }
   if (state_.solids.size() > 0) {
     StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
@@ -382,6 +463,10 @@ void Simulation::evaluate_rates() {
     add_body_safety_reaction(model_.k, model_.bodies.particles, state_.body_kinematics,
                              state_.solids, state_.solid_grid, state_.grid, state_.fluid,
                              state_.body_loads, state_.safety);
+  }
+  if (state_.contacts) {
+    StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
+    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads);
   }
 }
 
@@ -433,8 +518,19 @@ void Simulation::step() {
   }
   if (state_.world) {
     {
-      StageTimer timer{state_.stage_seconds, "rigid-step-bullet"};
+      StageTimer timer{state_.stage_seconds, rigid_stage()};
       advance_bodies(dt);
+    }
+    if (model_.dry) {
+      state_.t += dt;
+      {
+        StageTimer watch{state_.stage_seconds, "watchdog"};
+        check_bodies_in_domain();
+      }
+      evaluate_rates();
+      state_.dt = dt;
+      ++state_.steps;
+      return;
     }
     StageTimer timer{state_.stage_seconds, "body-particles"};
     state_.capped_accelerations += place_body_particles(

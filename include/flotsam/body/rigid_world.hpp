@@ -12,8 +12,10 @@
 //    implicit body-frame step (its default);
 //  - mass properties are the caller's (from the closed mesh or the scene): Bullet's
 //    calculateLocalInertia is never called;
-//  - no contacts yet: each body has a placeholder shape with collision mask 0, so the broadphase
-//    never pairs anything (see "collision shape" in rigid_world.cpp for where contacts plug in);
+//  - contacts are Bullet's own only when asked (ContactSettings, impact.model: bullet): then each
+//    body collides through its mesh and the frontiers are static triangle meshes; otherwise every
+//    body has an empty shape with collision mask 0 and the broadphase never pairs anything (the
+//    paper's impact model, impact/boundary_force_Monaghan2005, then gives its forces as loads);
 //  - deterministic: same inputs, same binary, one thread -> bit-identical results; no global
 //    state of ours, so several worlds can coexist.
 //
@@ -22,10 +24,12 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <vector>
 #include <memory>
 #include <string>
 
 #include "flotsam/core/types.hpp"
+#include "flotsam/geometry/triangle_mesh.hpp"
 
 namespace flotsam {
 
@@ -45,6 +49,18 @@ struct RigidBodySpec {
   // motion). Initial velocities must be 0 along locked axes.
   Vec3 linear_factor = Vec3::Ones();
   Vec3 angular_factor = Vec3::Ones();
+  // Its surface, world coordinates at set-up, closed and outward; used only with contacts. 2D: the
+  // prism as given (any thickness along y).
+  TriangleMesh surface;
+};
+
+// Bullet's own contacts (impact.model: bullet, METHOD.md section 4 and METHOD_NOTES.md 5.1, 5.3).
+// Bullet's defaults are sized for metre-scale game objects; these are ours.
+struct ContactSettings {
+  bool enabled = false;
+  double restitution = 1.0;  // of every contact (1: elastic, the paper's model)
+  double friction = 0.0;     // Coulomb coefficient of every contact (0: frictionless)
+  double margin = 0.0;       // collision margin (m) of every shape, > 0: a small part of dx_s
 };
 
 // All world frame; angular quantities about the centre of mass.
@@ -62,7 +78,8 @@ struct RigidBodyState {
 // clip, throws UnstableRun naming the body.
 class RigidWorld {
  public:
-  explicit RigidWorld(const Vec3& gravity);  // Bullet adds m g to every dynamic body itself
+  // Bullet adds m g to every dynamic body itself.
+  explicit RigidWorld(const Vec3& gravity, const ContactSettings& contacts = {});
   ~RigidWorld();
   RigidWorld(RigidWorld&&) noexcept;
   RigidWorld& operator=(RigidWorld&&) noexcept;
@@ -70,6 +87,11 @@ class RigidWorld {
   RigidWorld& operator=(const RigidWorld&) = delete;
 
   int add_body(const RigidBodySpec& spec);  // returns its index
+
+  // With contacts: one planar face of a fixed frontier (its polygon, world coordinates, and its
+  // unit normal out of the wall), collided as a slab `thickness` deep behind the face. 2D faces
+  // are given as their quad across the bodies' thickness along y.
+  void add_frontier_face(const std::vector<Vec3>& polygon, const Vec3& normal, double thickness);
 
   // Dynamic bodies: the fluid's force and torque (about the centre of mass, world) for the coming
   // step, replacing any load set since the last step. Gravity is not part of it. Cleared by step().

@@ -22,6 +22,10 @@
 // Bullet's semi-implicit Euler is a leap-frog whose velocities live at half steps; the first step
 // gives the body half a kick so that they do, and the velocity the fluid sees (and bodies.csv
 // reports) is carried to the step's end: v(t) = v_bullet + dt/2 a.
+// Impacts (METHOD.md section 4): with impact.model boundary-force the paper's contact forces
+// (eq. 15-18) are evaluated with the fluid's loads and join them on the way to Bullet; with
+// impact.model bullet, Bullet's own contacts act inside its step and the contact force reported
+// is what its step did beyond the loads and gravity.
 // Stages a scene does not need are not built: the list is in Model::stages.
 #pragma once
 #include <chrono>
@@ -36,6 +40,7 @@
 #include "flotsam/body/rigid_world.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
+#include "flotsam/impact/boundary_force_Monaghan2005.hpp"
 #include "flotsam/io/scene.hpp"
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
@@ -53,6 +58,8 @@ struct Model {
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
   BodySetup bodies;                         // rigid bodies and their body particles (may be none)
   double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
+  bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
+  bool dry = false;                         // no fluid at all: only bodies and contacts
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
@@ -71,6 +78,11 @@ struct State {
   std::unique_ptr<RigidWorld> world;
   std::vector<BodyKinematics> body_kinematics;  // at t, what the body particles follow
   std::vector<BodyLoad> body_loads;             // from the fluid, at t (eq. 7-8)
+  std::vector<BodyLoad> contact_loads;          // from contacts: at t (boundary-force), or over
+                                                // the last step (bullet)
+  // The paper's impact model, with its held impact velocities (eq. 16); only when the scene
+  // uses it and something can touch.
+  std::unique_ptr<BoundaryForceContacts> contacts;
   std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
@@ -107,6 +119,8 @@ class Simulation {
   void predict(double half_dt);
   void evaluate_rates();
   void check_state() const;
+  const char* rigid_stage() const;  // the Bullet step's stage name
+  void check_bodies_in_domain() const;
 
   Model model_;
   State state_;

@@ -1,0 +1,295 @@
+#include "flotsam/impact/boundary_force_Monaghan2005.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+namespace flotsam {
+namespace {
+
+Box empty_box() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return {Vec3::Constant(inf), Vec3::Constant(-inf)};
+}
+
+void grow(Box& b, const Vec3& p) {
+  b.min = b.min.cwiseMin(p);
+  b.max = b.max.cwiseMax(p);
+}
+
+bool within(const Box& a, const Box& b, double gap) {
+  return (a.min.array() <= b.max.array() + gap).all() && (b.min.array() <= a.max.array() + gap).all();
+}
+
+// Whether p (on the triangle's plane) lies in triangle abc, edges included.
+bool in_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double tol = -1e-12 * n.squaredNorm();
+  return (b - a).cross(p - a).dot(n) >= tol && (c - b).cross(p - b).dot(n) >= tol &&
+         (a - c).cross(p - c).dot(n) >= tol;
+}
+
+}  // namespace
+
+double monaghan_gamma(double q) {
+  if (q <= 2.0 / 3.0) return 2.0 / 3.0;
+  if (q <= 1.0) return 2.0 * q - 1.5 * q * q;
+  if (q <= 2.0) return 0.5 * (2.0 - q) * (2.0 - q);
+  return 0.0;
+}
+
+bool ContactFace::covers(const Vec3& x) const {
+  const Vec3 foot = x - (x - point).dot(normal) * normal;
+  for (const WallFace& f : pieces) {
+    if (f.c == f.b) {  // 2D: a segment
+      const Vec3 ab = f.b - f.a;
+      const double t = (foot - f.a).dot(ab) / ab.squaredNorm();
+      if (t >= -1e-12 && t <= 1.0 + 1e-12) return true;
+    } else if (in_triangle(foot, f.a, f.b, f.c)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<ContactFace> contact_faces(const WallGeometry& walls) {
+  const Box all = walls.faces.empty() ? Box{} : walls.bounds();
+  const double tol = 1e-9 * std::max(1.0, (all.max - all.min).norm());
+  std::vector<ContactFace> faces;
+  for (const WallFace& f : walls.faces) {
+    auto same_plane = [&](const ContactFace& g) {
+      return g.frontier == f.frontier && (g.normal - f.normal).norm() < 1e-9 &&
+             std::abs((f.a - g.point).dot(g.normal)) < tol;
+    };
+    auto it = std::find_if(faces.begin(), faces.end(), same_plane);
+    if (it == faces.end()) {
+      ContactFace g;
+      g.normal = f.normal;
+      g.point = f.a;
+      g.frontier = f.frontier;
+      g.bounds = empty_box();
+      faces.push_back(g);
+      it = faces.end() - 1;
+    }
+    it->pieces.push_back(f);
+    for (const Vec3& p : {f.a, f.b, f.c}) grow(it->bounds, p);
+  }
+  return faces;
+}
+
+BoundaryForceContacts::BoundaryForceContacts(const BodySetup& setup, const WallGeometry& walls,
+                                             double h, double dx_s, int dim)
+    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), dim_(dim) {
+  const BodyParticleModel& pm = setup.particles;
+  for (const BodyModel& b : setup.bodies) {
+    Surface s;
+    s.mass = b.kinematic ? 0.0 : b.mass;
+    s.particle_mass = b.kinematic ? 0.0 : b.mass / b.count;  // m_j, eq. (15)
+    s.bounds = b.bounds;
+    s.centre = b.centre;
+    for (std::uint32_t m = b.first; m < b.first + b.count; ++m)
+      if (pm.area[m] > 0.0) s.offset.push_back(pm.offset[m]), s.normal.push_back(pm.normal[m]);
+    surfaces_.push_back(std::move(s));
+  }
+  const std::size_t nb = surfaces_.size();
+  face_speed_.assign(nb * faces_.size(), 0.0);
+  body_speed_.assign(nb * nb, 0.0);
+  now_.resize(nb);
+  int dynamic = 0;
+  for (const Surface& s : surfaces_) dynamic += s.mass > 0.0;
+  // Kinematic bodies do not bounce off frontiers (their script moves them); two bodies touch when
+  // at least one of them is dynamic.
+  any_pair_ = (dynamic > 0 && !faces_.empty()) || (dynamic > 0 && nb >= 2);
+}
+
+double BoundaryForceContacts::held_face_speed(int body, int face) const {
+  return face_speed_[static_cast<std::size_t>(body) * faces_.size() + face];
+}
+
+double BoundaryForceContacts::held_body_speed(int a, int b) const {
+  return body_speed_[static_cast<std::size_t>(std::min(a, b)) * surfaces_.size() + std::max(a, b)];
+}
+
+Box BoundaryForceContacts::world_box(int body, const BodyKinematics& kin) const {
+  const Surface& s = surfaces_[body];
+  Box box = empty_box();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p((corner & 1 ? s.bounds.max : s.bounds.min).x(),
+                 (corner & 2 ? s.bounds.max : s.bounds.min).y(),
+                 (corner & 4 ? s.bounds.max : s.bounds.min).z());
+    grow(box, kin.centre + kin.rotation * (p - s.centre));
+  }
+  if (dim_ == 2) box.min.y() = box.max.y() = 0.0;
+  return box;
+}
+
+void BoundaryForceContacts::place(int body, const BodyKinematics& kin) {
+  const Surface& s = surfaces_[body];
+  std::vector<Particle>& now = now_[body];
+  if (!now.empty()) return;  // placed already this evaluation
+  now.resize(s.offset.size());
+  for (std::size_t j = 0; j < now.size(); ++j) {
+    const Vec3 r = kin.rotation * s.offset[j];
+    now[j] = {kin.centre + r, kin.velocity + kin.angular_velocity.cross(r), kin.rotation * s.normal[j]};
+  }
+}
+
+void BoundaryForceContacts::evaluate(const std::vector<BodyKinematics>& kin,
+                                     std::vector<BodyLoad>& loads) {
+  const int nb = static_cast<int>(surfaces_.size());
+  loads.assign(nb, BodyLoad{});
+  pairs_in_reach_ = 0;
+  for (std::vector<Particle>& p : now_) p.clear();
+  for (int b = 0; b < nb; ++b)
+    if (surfaces_[b].mass > 0.0) body_and_faces(b, kin[b], loads[b]);
+  for (int a = 0; a < nb; ++a)
+    for (int b = a + 1; b < nb; ++b)
+      if (surfaces_[a].mass > 0.0 || surfaces_[b].mass > 0.0)
+        body_and_body(a, b, kin, loads[a], loads[b]);
+}
+
+// eq. (18): the frontier is a body of infinite mass (m_j m_k/(m_j + m_k) -> m_j), no (1 -
+// r_par/dx_s) factor; only particles in front of the face, 0 < r_per <= 2h, whose foot falls on
+// the face; the whole divided by the number of faces one particle of the body sees at once.
+void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, BodyLoad& load) {
+  const Surface& s = surfaces_[body];
+  const Box box = world_box(body, kin);
+  const double reach = 2.0 * h_;
+  struct InReach {
+    int face;
+    double r_min = std::numeric_limits<double>::infinity(), weights = 0.0, approach = 0.0;
+    Vec3 sum_force = Vec3::Zero(), sum_moment = Vec3::Zero();  // of weight-times-normal, unscaled
+  };
+  std::vector<InReach> touched;
+  std::vector<int> faces_seen;  // per particle, when some face is in reach
+  const std::size_t nf = faces_.size();
+  for (std::size_t f = 0; f < nf; ++f) {
+    double& held = face_speed_[body * nf + f];
+    const ContactFace& face = faces_[f];
+    if (!within(box, face.bounds, reach)) {
+      held = 0.0;  // apart by more than 2h: the next approach starts afresh (eq. 16)
+      continue;
+    }
+    place(body, kin);
+    const std::vector<Particle>& now = now_[body];
+    if (faces_seen.empty()) faces_seen.assign(now.size(), 0);
+    InReach in{static_cast<int>(f)};
+    for (std::size_t j = 0; j < now.size(); ++j) {
+      const double r = (now[j].x - face.point).dot(face.normal);
+      if (!(r > 0.0 && r <= reach) || !face.covers(now[j].x)) continue;
+      const double w = s.particle_mass * monaghan_gamma(r / h_) / r;
+      ++faces_seen[j];
+      in.r_min = std::min(in.r_min, r);
+      in.weights += w;
+      in.approach = std::max(in.approach, -now[j].u.dot(face.normal));
+      in.sum_force += w * face.normal;
+      in.sum_moment += (now[j].x - kin.centre).cross(w * face.normal);
+    }
+    if (in.weights == 0.0) {
+      held = 0.0;
+      continue;
+    }
+    held = std::max(held, in.approach);  // eq. (16): the largest approach speed since it began
+    in.approach = held;
+    touched.push_back(in);
+  }
+  if (touched.empty()) return;
+  const int seen_most = *std::max_element(faces_seen.begin(), faces_seen.end());
+  for (const InReach& in : touched) {
+    ++pairs_in_reach_;
+    const double u = in.approach;
+    if (u <= 0.0) continue;  // never approached (a body set down at rest): no impact
+    // eq. (17) for a frontier: the pair of the body's whole mass at the smallest distance.
+    const double alpha =
+        s.mass * monaghan_gamma(in.r_min / h_) / in.r_min / in.weights / seen_most;
+    load.force += alpha * 2.0 * u * u * in.sum_force;
+    load.moment += alpha * 2.0 * u * u * in.sum_moment;
+  }
+}
+
+// eq. (15), (17): surface particles j of body a and k of body b with r_par <= dx_s; the force on
+// a is -alpha_I sum (2 u^2/r_per) mu_jk Gamma (1 - r_par/dx_s) n_k, b takes the opposite.
+void BoundaryForceContacts::body_and_body(int a, int b, const std::vector<BodyKinematics>& kin,
+                                          BodyLoad& load_a, BodyLoad& load_b) {
+  double& held = body_speed_[static_cast<std::size_t>(a) * surfaces_.size() + b];
+  const double reach = 2.0 * h_;
+  const Box box_a = world_box(a, kin[a]), box_b = world_box(b, kin[b]);
+  if (!within(box_a, box_b, reach)) {
+    held = 0.0;
+    return;
+  }
+  place(a, kin[a]);
+  place(b, kin[b]);
+  const std::vector<Particle>& pa = now_[a];
+  const std::vector<Particle>& pb = now_[b];
+  const Surface& sa = surfaces_[a];
+  const Surface& sb = surfaces_[b];
+  // Body b's particles near a, hashed in cells of 2h.
+  // Exact keys (a hash that merged two cells would count their particles twice): 21 bits per
+  // axis covers +-10^6 cells of 2h, kilometres at any spacing a scene can afford.
+  auto key = [](const Eigen::Vector3i& c) {
+    constexpr std::int64_t bias = 1 << 20;
+    return ((c.x() + bias) << 42) | ((c.y() + bias) << 21) | (c.z() + bias);
+  };
+  auto cell = [&](const Vec3& x) -> Eigen::Vector3i {
+    return (x / reach).array().floor().cast<int>();
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> cells;
+  for (std::size_t k = 0; k < pb.size(); ++k)
+    if (within(Box{pb[k].x, pb[k].x}, box_a, reach)) cells[key(cell(pb[k].x))].push_back(static_cast<int>(k));
+  // A kinematic body is infinitely heavy: mu -> the other's mass.
+  auto reduced = [](double m1, double m2) {
+    if (m1 == 0.0) return m2;
+    if (m2 == 0.0) return m1;
+    return m1 * m2 / (m1 + m2);
+  };
+  const double mu_jk = reduced(sa.particle_mass, sb.particle_mass);
+  const double mu_ab = reduced(sa.mass, sb.mass);
+  double r_min = std::numeric_limits<double>::infinity(), weights = 0.0, approach = 0.0;
+  Vec3 force = Vec3::Zero(), moment_a = Vec3::Zero(), moment_b = Vec3::Zero();
+  const int span_y = dim_ == 2 ? 0 : 1;
+  for (std::size_t j = 0; j < pa.size(); ++j) {
+    if (!within(Box{pa[j].x, pa[j].x}, box_b, reach)) continue;
+    const Eigen::Vector3i c = cell(pa[j].x);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -span_y; dy <= span_y; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells.end()) continue;
+          for (int k : it->second) {
+            const Vec3 d = pb[k].x - pa[j].x;
+            const Vec3& n_k = pb[k].n;
+            const double along = d.dot(n_k);
+            const double r_per = std::abs(along);
+            const double r_par = (d - along * n_k).norm();
+            if (!(r_per > 0.0 && r_per <= reach) || r_par > dx_s_) continue;
+            const double w = mu_jk * monaghan_gamma(r_per / h_) * (1.0 - r_par / dx_s_) / r_per;
+            if (w == 0.0) continue;
+            r_min = std::min(r_min, r_per);
+            weights += w;
+            approach = std::max(approach, (pa[j].u - pb[k].u).dot(n_k));
+            const Vec3 f = -w * n_k;  // on a, away from b
+            force += f;
+            moment_a += (pa[j].x - kin[a].centre).cross(f);
+            moment_b -= (pb[k].x - kin[b].centre).cross(f);
+          }
+        }
+  }
+  if (weights == 0.0) {
+    held = 0.0;
+    return;
+  }
+  ++pairs_in_reach_;
+  held = std::max(held, approach);  // eq. (16)
+  if (held <= 0.0) return;
+  const double alpha = mu_ab * monaghan_gamma(r_min / h_) / r_min / weights;  // eq. (17)
+  const double scale = alpha * 2.0 * held * held;
+  load_a.force += scale * force;
+  load_a.moment += scale * moment_a;
+  load_b.force -= scale * force;
+  load_b.moment += scale * moment_b;
+}
+
+}  // namespace flotsam
