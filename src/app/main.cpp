@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", sets, "override a scene key: KEY=VALUE (dotted path)");
   run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run_cmd->add_flag("--quiet", quiet, "no progress bar or log on stderr");
+  std::string restart;
+  run_cmd->add_option("--restart", restart,
+                      "continue from a checkpoint (DIR/checkpoint.h5), appending to -o DIR");
 
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print what it builds");
   check_cmd->add_option("scene", scene_file, "scene file (YAML)")->required();
@@ -111,7 +114,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    RunOptions opt{out_dir, threads, quiet};
+    RunOptions opt{out_dir, restart, threads, quiet};
     if (*run_cmd) return run(scene_file, sets, opt);
     if (*check_cmd) return check(scene_file, sets);
     if (*validate_cmd) {

@@ -466,6 +466,38 @@ RigidBodyState RigidWorld::state(int index) const {
   return body.kinematic ? body.target : bullet_state(index);
 }
 
+RigidBodyRaw RigidWorld::raw_state(int index) const {
+  const btRigidBody& rigid = *impl_->at(index).rigid;
+  const btTransform& pose = rigid.getCenterOfMassTransform();
+  RigidBodyRaw raw;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) raw.transform[3 * i + j] = pose.getBasis()[i][j];
+  for (int i = 0; i < 3; ++i) raw.transform[9 + i] = pose.getOrigin()[i];
+  raw.velocity = to_eigen(rigid.getLinearVelocity());
+  raw.angular_velocity = to_eigen(rigid.getAngularVelocity());
+  return raw;
+}
+
+void RigidWorld::restore_raw_state(int index, const RigidBodyRaw& raw,
+                                   const RigidBodyState& target) {
+  Impl::Body& body = impl_->at(index);
+  const std::array<double, 12>& m = raw.transform;
+  const btTransform pose(btMatrix3x3(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]),
+                         btVector3(m[9], m[10], m[11]));
+  btRigidBody& rigid = *body.rigid;
+  if (body.kinematic) {
+    body.target = target;
+    body.motion_state->set(pose);
+  }
+  rigid.setCenterOfMassTransform(pose);  // also the interpolation transform
+  rigid.setLinearVelocity(to_bt(raw.velocity));
+  rigid.setAngularVelocity(to_bt(raw.angular_velocity));
+  rigid.updateInertiaTensor();
+  rigid.clearForces();
+  body.force.setZero();
+  body.torque.setZero();
+}
+
 bool RigidWorld::is_active(int index) const { return impl_->at(index).rigid->isActive(); }
 
 std::size_t RigidWorld::size() const { return impl_->bodies.size(); }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace flotsam {
@@ -110,6 +112,21 @@ double BoundaryForceContacts::held_face_speed(int body, int face) const {
 
 double BoundaryForceContacts::held_body_speed(int a, int b) const {
   return body_speed_[static_cast<std::size_t>(std::min(a, b)) * surfaces_.size() + std::max(a, b)];
+}
+
+std::vector<double> BoundaryForceContacts::held_speeds() const {
+  std::vector<double> all = face_speed_;
+  all.insert(all.end(), body_speed_.begin(), body_speed_.end());
+  return all;
+}
+
+void BoundaryForceContacts::restore_held_speeds(const std::vector<double>& speeds) {
+  if (speeds.size() != face_speed_.size() + body_speed_.size())
+    throw std::invalid_argument("held impact velocities: " + std::to_string(speeds.size()) +
+                                " values for a model that holds " +
+                                std::to_string(face_speed_.size() + body_speed_.size()));
+  std::copy(speeds.begin(), speeds.begin() + face_speed_.size(), face_speed_.begin());
+  std::copy(speeds.begin() + face_speed_.size(), speeds.end(), body_speed_.begin());
 }
 
 Box BoundaryForceContacts::world_box(int body, const BodyKinematics& kin) const {

@@ -6,9 +6,10 @@
 
 namespace flotsam {
 
-BodiesWriter::BodiesWriter(const std::filesystem::path& file)
-    : out_(file, std::ios::trunc), file_(file) {
+BodiesWriter::BodiesWriter(const std::filesystem::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
   if (!out_) throw std::runtime_error(file_.string() + ": cannot open for writing");
+  if (append && std::filesystem::file_size(file) > 0) return;
   out_ << "t,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx_fluid,fy_fluid,fz_fluid,mx_fluid,"
           "my_fluid,mz_fluid,fx_contact,fy_contact,fz_contact\n"
        << std::flush;

@@ -2,7 +2,9 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -135,11 +137,41 @@ std::string xdmf_grid(std::size_t index, double time, std::size_t n) {
 
 }  // namespace
 
-FieldsWriter::FieldsWriter(const std::filesystem::path& dir)
+FieldsWriter::FieldsWriter(const std::filesystem::path& dir, std::optional<double> resume_at)
     : h5_(dir / "fields.h5"), xdmf_(dir / "fields.xdmf") {
   // Errors reach the caller as exceptions naming the file; HDF5's own stack dump on stderr
   // would only bury that message.
   H5::Exception::dontPrint();
+  if (resume_at && std::filesystem::exists(h5_)) {
+    // Keep the frames up to the checkpoint, in order; drop those written after it.
+    const double limit = *resume_at + 1e-11 * std::max(1.0, std::abs(*resume_at));
+    try {
+      H5::H5File file(h5_.string(), H5F_ACC_RDWR);
+      bool dropping = false;
+      for (std::size_t i = 0;; ++i) {
+        const std::string path = "/frames/" + frame_name(i);
+        if (!file.nameExists(path)) break;
+        H5::Group group = file.openGroup(path);
+        double time = 0.0;
+        group.openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &time);
+        hsize_t n = 0;
+        group.openDataSet("density").getSpace().getSimpleExtentDims(&n);
+        group.close();
+        dropping = dropping || time > limit;  // frames run in time: all later ones go too
+        if (dropping) {
+          file.unlink(path);
+          continue;
+        }
+        times_.push_back(time);
+        counts_.push_back(n);
+      }
+      file.close();
+    } catch (const H5::Exception& e) {
+      throw hdf5_error(h5_, e);
+    }
+    write_xdmf();
+    return;
+  }
   try {
     H5::H5File file(h5_.string(), H5F_ACC_TRUNC);
     file.createGroup("/frames");

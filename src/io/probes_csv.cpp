@@ -7,10 +7,11 @@
 namespace flotsam {
 
 
-ProbesWriter::ProbesWriter(const std::filesystem::path& file)
-    : out_(file, std::ios::trunc), file_(file) {
+ProbesWriter::ProbesWriter(const std::filesystem::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
   if (!out_) throw std::runtime_error(file_.string() + ": cannot open for writing");
-  out_ << "t,probe,quantity,value\n" << std::flush;
+  if (!append || std::filesystem::file_size(file) == 0)
+    out_ << "t,probe,quantity,value\n" << std::flush;
 }
 
 void ProbesWriter::write(double t, const std::string& probe, const std::string& quantity,

@@ -9,8 +9,8 @@
 
 namespace flotsam {
 
-RunLog::RunLog(const std::filesystem::path& file, bool echo)
-    : out_(file, std::ios::trunc), echo_(echo), start_(std::chrono::steady_clock::now()) {
+RunLog::RunLog(const std::filesystem::path& file, bool echo, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc), echo_(echo), start_(std::chrono::steady_clock::now()) {
   if (!out_) throw std::runtime_error(file.string() + ": cannot open for writing");
 }
 

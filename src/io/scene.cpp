@@ -185,11 +185,6 @@ OutputSpec read_output(const Field& f) {
   spec.probes_every = f["probes_every"].non_negative_or(spec.probes_every);
   spec.bodies_every = f["bodies_every"].non_negative_or(spec.bodies_every);
   spec.checkpoint_every = f["checkpoint_every"].non_negative_or(spec.checkpoint_every);
-  // A key that is read but not acted on would let a user believe the run is restartable.
-  if (spec.checkpoint_every > 0.0)
-    f["checkpoint_every"].fail(
-        "checkpoints are not written by this version of flotsam yet; remove checkpoint_every "
-        "(or set it to 0)");
   if (f["fields"].exists()) spec.fields = f["fields"].boolean();
   return spec;
 }

@@ -62,6 +62,10 @@ int compare_impact(const std::filesystem::path& scene_file, const CompareImpactO
       for (int b : e.bodies) who += (who.empty() ? "" : "+") + tracks[b].name;
       const std::string prefix = "impact" + std::to_string(k + 1) + "_" + who + "_";
       row(prefix + "t_start_s", e.t_start);
+      if (e.ongoing) {  // in contact at the end: resting, or still landing
+        row(prefix + "in_contact_at_end", 1.0);
+        continue;
+      }
       row(prefix + "restitution", e.restitution);
       row(prefix + "energy_change", e.energy_change);
       if (e.bodies.size() >= 2) row(prefix + "momentum_change", e.momentum_change);

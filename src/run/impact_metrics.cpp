@@ -88,7 +88,6 @@ ImpactReport analyse_impacts(const std::vector<BodyTrack>& tracks, const BodySet
     }
     const std::size_t first = i;
     while (i < rows && any(i)) ++i;
-    if (i >= rows) break;  // still in contact at the end: no "after"
     const std::size_t before = first - 1, after = i;
     ImpactEvent e;
     e.t_start = tracks.front().t[first];
@@ -99,6 +98,11 @@ ImpactReport analyse_impacts(const std::vector<BodyTrack>& tracks, const BodySet
           e.bodies.push_back(static_cast<int>(b));
           break;
         }
+    if (after >= rows) {  // still in contact at the end (resting, or landing): no "after"
+      e.ongoing = true;
+      report.events.push_back(e);
+      break;
+    }
     double ke0 = 0.0, ke1 = 0.0;
     Vec3 p0 = Vec3::Zero(), p1 = Vec3::Zero();
     double momentum_scale = 0.0;  // sum of |m v|: head-on, the total momentum itself is 0

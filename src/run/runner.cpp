@@ -11,6 +11,7 @@
 #include "flotsam/io/fields_h5.hpp"
 #include "flotsam/io/probes_csv.hpp"
 #include "flotsam/io/progress.hpp"
+#include "flotsam/io/resume_outputs.hpp"
 #include "flotsam/io/run_log.hpp"
 #include "flotsam/run/probes.hpp"
 #include "flotsam/run/simulation.hpp"
@@ -102,7 +103,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   std::filesystem::create_directories(options.out_dir);
   const auto summary_file = options.out_dir / "summary.json";
-  RunLog log(options.out_dir / "run.log", !options.quiet);
+  const bool restart = !options.restart.empty();
+  RunLog log(options.out_dir / "run.log", !options.quiet, restart);
   RunResult result;
   RunSummary& sum = result.summary;
   sum.version = flotsam_version();
@@ -113,8 +115,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.status = "running";
 
   std::optional<Simulation> sim;
+  std::optional<Checkpoint> resumed;
   try {
     sim.emplace(scene);
+    if (restart) {
+      resumed = read_checkpoint(options.restart);
+      sim->restore(*resumed);
+    }
   } catch (const InputError& e) {
     sum.status = "error";
     sum.message = e.what();
@@ -137,18 +144,43 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   for (const std::string& s : sum.stages) stages += " " + s;
   log.line(stages);
 
+  // On a restart the outputs continue from the checkpoint's time: later rows and frames (written
+  // by the interrupted run after its last checkpoint) are dropped, new ones appended.
+  const double t_resume = sim->state().t;
+  if (restart) {
+    keep_rows_up_to(options.out_dir / "probes.csv", t_resume);
+    keep_rows_up_to(options.out_dir / "bodies.csv", t_resume);
+    log.line("restarted from " + options.restart.string() + " at t = " + std::to_string(t_resume) +
+             " s, step " + std::to_string(sim->state().steps));
+  }
   std::optional<FieldsWriter> fields;
-  if (scene.output.fields) fields.emplace(options.out_dir);
+  if (scene.output.fields)
+    fields.emplace(options.out_dir, restart ? std::optional<double>(t_resume) : std::nullopt);
   std::optional<ProbesWriter> probes;
-  if (!scene.probes.empty()) probes.emplace(options.out_dir / "probes.csv");
+  if (!scene.probes.empty()) probes.emplace(options.out_dir / "probes.csv", restart);
   const double probe_every =
       scene.output.probes_every > 0 ? scene.output.probes_every : scene.output.every / 10.0;
   Schedule frame_times{scene.time.start, scene.output.every};
   Schedule probe_times{scene.time.start, probe_every};
   std::optional<BodiesWriter> bodies;
-  if (!model.bodies.bodies.empty()) bodies.emplace(options.out_dir / "bodies.csv");
+  if (!model.bodies.bodies.empty()) bodies.emplace(options.out_dir / "bodies.csv", restart);
   Schedule body_times{scene.time.start,
                       scene.output.bodies_every > 0 ? scene.output.bodies_every : probe_every};
+  Schedule checkpoint_times{scene.time.start, scene.output.checkpoint_every};
+  checkpoint_times.advance(scene.time.start);  // the start is no checkpoint
+  const std::vector<Schedule*> schedules = {&frame_times, &probe_times, &body_times,
+                                            &checkpoint_times};
+  if (resumed) {
+    const std::vector<std::int64_t>& next = resumed->integer("output_schedules", schedules.size());
+    for (std::size_t i = 0; i < schedules.size(); ++i) schedules[i]->next = static_cast<long>(next[i]);
+  }
+  auto save_checkpoint = [&]() {
+    Checkpoint c = sim->snapshot();
+    c.version = flotsam_version();
+    std::vector<std::int64_t>& next = c.integers["output_schedules"];
+    for (const Schedule* s : schedules) next.push_back(s->next);
+    write_checkpoint(options.out_dir / "checkpoint.h5", c);
+  };
   Progress progress(scene.time.start, scene.time.end, !options.quiet);
   std::map<std::string, double> output_seconds;
 
@@ -163,14 +195,19 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
 
   const auto start = std::chrono::steady_clock::now();
-  emit();
+  if (!restart) emit();  // a restart's outputs at t_resume are written already
   try {
     while (sim->state().t < scene.time.end - 1e-12) {
       sim->step();
       emit();
+      if (checkpoint_times.due(sim->state().t)) {
+        checkpoint_times.advance(sim->state().t);
+        save_checkpoint();
+      }
       progress.update(sim->state().t, sim->state().steps);
     }
     sum.status = "ok";
+    save_checkpoint();  // a clean stop: the run can be extended (a later time.end) from here
   } catch (const UnstableRun& e) {
     sum.status = "unstable";
     sum.message = e.what();
@@ -181,10 +218,12 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.steps = sim->state().steps;
   sum.t_end = sim->state().t;
   sum.wall_s = wall;
-  sum.particle_steps_per_s = wall > 0 ? static_cast<double>(sum.n_fluid) * sum.steps / wall : 0.0;
+  const long steps_here = sum.steps - (resumed ? resumed->integer("counters", 2)[0] : 0);
+  sum.particle_steps_per_s = wall > 0 ? static_cast<double>(sum.n_fluid) * steps_here / wall : 0.0;
   sum.stages_s = sim->state().stage_seconds;
   sum.stages_s["output"] = output_seconds["output"];
   sum.extra["dt_first"] = sim->state().dt_first;
+  if (restart) sum.extra["restarted_at"] = t_resume;  // wall_s and the speed: this part only
   sum.extra["sound_speed"] = model.k.c;
   sum.extra["h"] = model.k.h;
   if (!model.bodies.bodies.empty()) {

@@ -79,7 +79,8 @@ Simulation::Simulation(const Scene& scene) {
   std::vector<std::string>& st = model_.stages;
   if (wet) st.push_back("neighbour-grid");
   if (bodies) st.push_back(rigid_stage());
-  if (bodies && wet) st.insert(st.end(), {"body-particles", "body-pressure"});
+  if (bodies) st.push_back("body-particles");
+  if (bodies && wet) st.push_back("body-pressure");
   else if (wet && state_.solids.size() > 0)
     st.push_back("particle-wall-pressure");
   if (wet) st.push_back("fluid-rates");
@@ -522,6 +523,11 @@ void Simulation::step() {
       advance_bodies(dt);
     }
     if (model_.dry) {
+      {  // only for the frames: no fluid reads them
+        StageTimer timer{state_.stage_seconds, "body-particles"};
+        place_body_particles(model_.bodies.particles, state_.body_kinematics,
+                             model_.acceleration_cap, state_.solids);
+      }
       state_.t += dt;
       {
         StageTimer watch{state_.stage_seconds, "watchdog"};

@@ -23,6 +23,7 @@
 // path nor BT_USE_DOUBLE_PRECISION, whose absence would silently break Bullet's ABI.
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
 #include <vector>
 #include <memory>
@@ -71,6 +72,16 @@ struct RigidBodyState {
   Vec3 angular_velocity = Vec3::Zero();
 };
 
+// Exactly what Bullet holds of a body between steps (loads are cleared by each step): its
+// centre-of-mass transform (basis rows, then origin) and velocities. Restoring it into a world
+// built from the same specs continues the run bit for bit (checkpoints). With Bullet's contacts,
+// the contact caches (warm starting) are not part of it: a restart during a contact differs at
+// the solver's tolerance.
+struct RigidBodyRaw {
+  std::array<double, 12> transform{};
+  Vec3 velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
+};
+
 // One btDiscreteDynamicsWorld and every Bullet object it uses. Movable, not copyable; a moved-from
 // world may only be destroyed or assigned to. Body indices are 0, 1, ... in the order of add_body.
 // Misuse (bad index, a load on a kinematic body) throws std::out_of_range / std::logic_error; a bad
@@ -111,6 +122,11 @@ class RigidWorld {
   // the target's) and the velocities it derives by finite differences over the last step, which
   // its contact solver would use. For checks and diagnostics.
   RigidBodyState bullet_state(int body) const;
+
+  // Checkpoints: Bullet's own state of a body, and its restoration (dynamic: pose and velocities;
+  // kinematic: the target, which is also where Bullet puts it).
+  RigidBodyRaw raw_state(int body) const;
+  void restore_raw_state(int body, const RigidBodyRaw& raw, const RigidBodyState& target);
 
   // Bullet's isActive(): true for every body, always (bodies never sleep).
   bool is_active(int body) const;

@@ -69,6 +69,11 @@ class BoundaryForceContacts {
 
   const std::vector<ContactFace>& faces() const { return faces_; }
 
+  // Checkpoints: every held velocity (body-face, then body-body), and their restoration (a list of
+  // another length is a checkpoint of another scene: std::invalid_argument).
+  std::vector<double> held_speeds() const;
+  void restore_held_speeds(const std::vector<double>& speeds);
+
  private:
   struct Surface {  // a body's surface particles in its set-up frame
     std::vector<Vec3> offset, normal;  // from the centre of mass; into the solid

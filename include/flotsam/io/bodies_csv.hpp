@@ -24,7 +24,8 @@ struct BodyRow {
 
 class BodiesWriter {
  public:
-  explicit BodiesWriter(const std::filesystem::path& file);
+  // append: continue an existing file (a restart), writing the header only if it is empty.
+  explicit BodiesWriter(const std::filesystem::path& file, bool append = false);
   void write(double t, const BodyRow& row);
 
  private:

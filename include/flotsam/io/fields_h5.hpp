@@ -8,6 +8,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,8 +27,10 @@ struct ParticleFrame {
 class FieldsWriter {
  public:
   // Creates (truncates) dir/fields.h5 and dir/fields.xdmf. Throws std::runtime_error naming the
-  // file when it cannot.
-  explicit FieldsWriter(const std::filesystem::path& dir);
+  // file when it cannot. With resume_at (a restart from a checkpoint at that time), an existing
+  // fields.h5 is continued: its frames up to that time are kept, later ones removed.
+  explicit FieldsWriter(const std::filesystem::path& dir,
+                        std::optional<double> resume_at = std::nullopt);
   void write(const ParticleFrame& frame);
   int frames_written() const { return static_cast<int>(times_.size()); }
 

@@ -11,7 +11,8 @@ namespace flotsam {
 
 class ProbesWriter {
  public:
-  explicit ProbesWriter(const std::filesystem::path& file);
+  // append: continue an existing file (a restart), writing the header only if it is empty.
+  explicit ProbesWriter(const std::filesystem::path& file, bool append = false);
   void write(double t, const std::string& probe, const std::string& quantity, double value);
 
  private:

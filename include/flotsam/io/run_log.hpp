@@ -10,7 +10,7 @@ namespace flotsam {
 
 class RunLog {
  public:
-  RunLog(const std::filesystem::path& file, bool echo);
+  RunLog(const std::filesystem::path& file, bool echo, bool append = false);
   void line(const std::string& text);
 
  private:

@@ -130,7 +130,7 @@ struct ProbeSpec {
 struct OutputSpec {
   double every = 0.05;          // particle frames (fields.h5) every this many seconds
   double probes_every = 0.0;    // probes.csv; 0 means "as often as frames / 10"
-  double checkpoint_every = 0.0;  // the contract's key; > 0 is refused: no checkpoints yet
+  double checkpoint_every = 0.0;  // checkpoint.h5 every this many seconds (0: only at the end)
   double bodies_every = 0.0;    // bodies.csv; 0 means "as often as probes"
   bool fields = true;           // write fields.h5 at all
 };

@@ -33,6 +33,7 @@ struct ImpactEvent {
                                      // of the centres, n along the impulse
   double energy_change = 0.0;        // (KE_after - KE_before)/KE_before, rotation included
   double momentum_change = 0.0;      // |P_after - P_before| / sum |m v_before| (two bodies)
+  bool ongoing = false;              // still in contact at the end: the three above are not set
 };
 
 struct ImpactReport {

@@ -1,5 +1,6 @@
-// Runs a scene from start to end and writes the output directory (DESIGN.md contracts):
-// summary.json, run.log, fields.h5 + fields.xdmf, probes.csv. A watchdog stop leaves every file
+// Runs a scene from start (or a checkpoint) to end and writes the output directory (DESIGN.md
+// contracts): summary.json, run.log, fields.h5 + fields.xdmf, probes.csv, bodies.csv, and
+// checkpoint.h5 every output.checkpoint_every seconds of simulated time and at the end. A watchdog stop leaves every file
 // written so far readable and summary.json with status "unstable" and the diagnosis.
 #pragma once
 #include <filesystem>
@@ -11,6 +12,9 @@ namespace flotsam {
 
 struct RunOptions {
   std::filesystem::path out_dir = "out";
+  // A checkpoint.h5 to continue from (empty: start at time.start). The outputs in out_dir are
+  // continued: what was written after the checkpoint is replaced by the continued run's.
+  std::filesystem::path restart;
   int threads = 0;      // 0: OpenMP's default
   bool quiet = false;   // no progress bar, no log echo
 };

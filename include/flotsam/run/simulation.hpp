@@ -41,6 +41,7 @@
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/impact/boundary_force_Monaghan2005.hpp"
+#include "flotsam/io/checkpoint_h5.hpp"
 #include "flotsam/io/scene.hpp"
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
@@ -101,6 +102,12 @@ class Simulation {
 
   // Advances one step; throws UnstableRun with what diverged, where and when.
   void step();
+
+  // Checkpoints (simulation_checkpoint.cpp): the whole mutable state, and its restoration into a
+  // simulation built from the same scene (InputError when the checkpoint does not fit it). The
+  // restored simulation continues bit for bit as the saved one would have.
+  Checkpoint snapshot() const;
+  void restore(const Checkpoint& checkpoint);
 
   // The dt the next step will take.
   double next_dt() const;

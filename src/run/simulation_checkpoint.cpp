@@ -1,0 +1,158 @@
+// Simulation::snapshot / restore: the whole mutable state as named arrays (checkpoint.h5).
+//
+// What must be saved for a bit-identical continuation, and why:
+//  - the fluid arrays in their current order, rates included: the next step's first half kick
+//    uses the last rates, and every sum runs in particle order;
+//  - the solid particles in their current order (the solid grid's counting sort is stable, so
+//    the order of the next step depends on this one's);
+//  - the bodies' kinematics, Bullet's own transform and velocities (not the quaternion we report:
+//    Bullet keeps a basis matrix), the last fluid and contact loads, and the held impact
+//    velocities (eq. 16);
+//  - the clock and counters.
+// Everything else is rebuilt from the scene, which is deterministic.
+#include <Eigen/Geometry>
+
+#include "flotsam/core/errors.hpp"
+#include "flotsam/run/simulation.hpp"
+
+namespace flotsam {
+namespace {
+
+void put(std::vector<double>& out, const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
+Vec3 take(const std::vector<double>& in, std::size_t& k) {
+  const Vec3 v(in[k], in[k + 1], in[k + 2]);
+  k += 3;
+  return v;
+}
+
+template <class T>
+std::vector<std::int64_t> widened(const std::vector<T>& v) {
+  return std::vector<std::int64_t>(v.begin(), v.end());
+}
+template <class T>
+void narrowed(const std::vector<std::int64_t>& from, std::vector<T>& to) {
+  to.assign(from.begin(), from.end());
+}
+
+}  // namespace
+
+Checkpoint Simulation::snapshot() const {
+  Checkpoint c;
+  c.scene = model_.scene.file.string();
+  const State& s = state_;
+  c.reals["clock"] = {s.t, s.dt, s.dt_first};
+  c.integers["counters"] = {s.steps, s.capped_accelerations};
+  const FluidParticles& f = s.fluid;
+  const std::pair<const char*, const std::vector<double>*> fluid[] = {
+      {"x", &f.x},   {"y", &f.y},   {"z", &f.z},   {"vx", &f.vx}, {"vy", &f.vy}, {"vz", &f.vz},
+      {"rho", &f.rho}, {"ax", &f.ax}, {"ay", &f.ay}, {"az", &f.az}, {"drho", &f.drho}};
+  for (const auto& [name, v] : fluid) c.reals[std::string("fluid_") + name] = *v;
+  c.integers["fluid_id"] = widened(f.id);
+  const SolidParticles& p = s.solids;
+  const std::pair<const char*, const std::vector<double>*> solid[] = {
+      {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
+      {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
+      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}};
+  for (const auto& [name, v] : solid) c.reals[std::string("solid_") + name] = *v;
+  c.integers["solid_kind"] = widened(p.kind);
+  c.integers["solid_body"] = widened(p.body);
+  c.integers["solid_source"] = widened(p.source);
+  std::vector<double>& kin = c.reals["body_kinematics"];
+  std::vector<double>& bullet = c.reals["body_bullet"];
+  std::vector<double>& loads = c.reals["body_loads"];
+  for (std::size_t b = 0; b < s.body_kinematics.size(); ++b) {
+    const BodyKinematics& k = s.body_kinematics[b];
+    put(kin, k.centre);
+    kin.insert(kin.end(), k.rotation.data(), k.rotation.data() + 9);
+    for (const Vec3* v : {&k.velocity, &k.angular_velocity, &k.acceleration, &k.angular_acceleration})
+      put(kin, *v);
+    const RigidBodyState& st = s.bullet_states[b];
+    put(bullet, st.centre);
+    bullet.insert(bullet.end(), {st.rotation.w(), st.rotation.x(), st.rotation.y(), st.rotation.z()});
+    put(bullet, st.velocity);
+    put(bullet, st.angular_velocity);
+    const RigidBodyRaw raw = s.world->raw_state(static_cast<int>(b));
+    bullet.insert(bullet.end(), raw.transform.begin(), raw.transform.end());
+    put(bullet, raw.velocity);
+    put(bullet, raw.angular_velocity);
+    for (const BodyLoad* l : {&s.body_loads[b], &s.contact_loads[b]}) {
+      put(loads, l->force);
+      put(loads, l->moment);
+    }
+  }
+  if (s.contacts) c.reals["held_impact_speeds"] = s.contacts->held_speeds();
+  return c;
+}
+
+void Simulation::restore(const Checkpoint& c) {
+  State& s = state_;
+  const std::vector<double>& clock = c.real("clock", 3);
+  s.t = clock[0], s.dt = clock[1], s.dt_first = clock[2];
+  const std::vector<std::int64_t>& counters = c.integer("counters", 2);
+  s.steps = counters[0], s.capped_accelerations = counters[1];
+  FluidParticles& f = s.fluid;
+  const std::size_t n = f.size();
+  const std::pair<const char*, std::vector<double>*> fluid[] = {
+      {"x", &f.x},   {"y", &f.y},   {"z", &f.z},   {"vx", &f.vx}, {"vy", &f.vy}, {"vz", &f.vz},
+      {"rho", &f.rho}, {"ax", &f.ax}, {"ay", &f.ay}, {"az", &f.az}, {"drho", &f.drho}};
+  for (const auto& [name, v] : fluid) *v = c.real(std::string("fluid_") + name, n);
+  if (n == 0)
+    for (const auto& [name, v] : fluid) v->clear();
+  narrowed(c.integer("fluid_id", n), f.id);
+  SolidParticles& p = s.solids;
+  const std::size_t m = p.size();
+  const std::pair<const char*, std::vector<double>*> solid[] = {
+      {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
+      {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
+      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}};
+  if (m > 0) {
+    for (const auto& [name, v] : solid) *v = c.real(std::string("solid_") + name, m);
+    narrowed(c.integer("solid_kind", m), p.kind);
+    narrowed(c.integer("solid_body", m), p.body);
+    narrowed(c.integer("solid_source", m), p.source);
+  }
+  const std::size_t nb = s.body_kinematics.size();
+  if (nb > 0) {
+    const std::vector<double>& kin = c.real("body_kinematics", 24 * nb);
+    const std::vector<double>& bullet = c.real("body_bullet", 31 * nb);
+    const std::vector<double>& loads = c.real("body_loads", 12 * nb);
+    std::size_t i = 0, j = 0, l = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      BodyKinematics& k = s.body_kinematics[b];
+      k.centre = take(kin, i);
+      k.rotation = Eigen::Map<const Mat3>(kin.data() + i);
+      i += 9;
+      for (Vec3* v : {&k.velocity, &k.angular_velocity, &k.acceleration, &k.angular_acceleration})
+        *v = take(kin, i);
+      RigidBodyState& st = s.bullet_states[b];
+      st.centre = take(bullet, j);
+      st.rotation = Eigen::Quaterniond(bullet[j], bullet[j + 1], bullet[j + 2], bullet[j + 3]);
+      j += 4;
+      st.velocity = take(bullet, j);
+      st.angular_velocity = take(bullet, j);
+      RigidBodyRaw raw;
+      std::copy(bullet.begin() + j, bullet.begin() + j + 12, raw.transform.begin());
+      j += 12;
+      raw.velocity = take(bullet, j);
+      raw.angular_velocity = take(bullet, j);
+      const RigidBodyState target{k.centre, Eigen::Quaterniond(k.rotation), k.velocity,
+                                  k.angular_velocity};
+      s.world->restore_raw_state(static_cast<int>(b), raw, target);
+      for (BodyLoad* ld : {&s.body_loads[b], &s.contact_loads[b]}) {
+        ld->force = take(loads, l);
+        ld->moment = take(loads, l);
+      }
+    }
+  }
+  if (s.contacts) {
+    const std::vector<double>& held = c.real("held_impact_speeds");
+    try {
+      s.contacts->restore_held_speeds(held);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(c.file.string() + ": " + e.what() + ": the checkpoint was written for another scene");
+    }
+  }
+  s.stage_seconds.clear();
+}
+
+}  // namespace flotsam
