@@ -56,23 +56,24 @@ TEST(BodyCases, GateFollowsItsScriptAndHoldsTheWater) {
 }
 
 // A square of density 500 released in still water starts rising with
-// a0 = (rho - rho_b) g V / (m + m_a), m_a = 4.754 rho (s/2)^2 for a square in unbounded potential
-// flow: 2.905 m/s2. The tank's floor and free surface (3.5 and 4 sizes away) raise the added
-// mass by a few per cent and the weakly compressible fluid (c = 20 m/s) takes an acoustic transit
-// time to respond, so the mean acceleration over the first 10 ms is expected within 20%.
+// a0 = (rho - rho_b) g V / (m + m_a). m_a = 4.754 rho (s/2)^2 for a square in unbounded potential
+// flow (Newman 1977, table 4.2) gives 2.905 m/s2; in this tank (floor and walls, a free surface
+// taken as phi = 0 at the impulsive start) a finite-volume Laplace solve gives m_a 1.5% larger,
+// 4.83 rho (s/2)^2, so a0 = 2.875 m/s2. The weakly compressible fluid (c = 20 m/s) takes an
+// acoustic transit time to respond and then rings in the tank, so the mean acceleration over the
+// first 10 ms is expected within 20%.
 //
-// DISABLED: it fails. Measured 2.30 m/s2 (21% low, an added mass 37% too large), the same at
-// dx = 0.0025 and with c = 40 m/s, so it is neither resolution nor compressibility; it changes
-// with the weight of the free-slip continuity term eq. (12). The wedge-symmetric-2d case shows
-// the same excess of fluid resistance. Enable it once the coupling is right.
-TEST(BodyCases, DISABLED_LightSquareGetsThePotentialFlowAddedMass) {
+// Measured 2.42 m/s2 (16% low) with the mirrored-flow continuity term; the paper's eq. (12) as
+// written (fluid.body_continuity: own-velocity) gives 2.30 (20% low), and an added mass 50% too
+// large once the acoustic start is over (mirror_velocity_Marrone2011.hpp says why).
+TEST(BodyCases, LightSquareGetsThePotentialFlowAddedMass) {
   const fs::path dir = fresh_dir("rising-square");
   run_test_scene("rising-square-2d.yaml", dir);
   const Series vz = read_body_column(dir / "bodies.csv", "square", "vz");
   ASSERT_GT(vz.size(), 10u);
   const double a0 = vz.back().second / vz.back().first;
   const double s = 0.05, rho = 1000.0, rho_b = 500.0, g = 9.81;
-  const double expected = (rho - rho_b) * g * s * s / (rho_b * s * s + 4.754 * rho * s * s / 4);
+  const double expected = (rho - rho_b) * g * s * s / (rho_b * s * s + 4.826 * rho * s * s / 4);
   EXPECT_NEAR(a0, expected, 0.2 * expected);
 }
 

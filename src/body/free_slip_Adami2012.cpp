@@ -1,5 +1,6 @@
 #include "flotsam/body/free_slip_Adami2012.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -31,6 +32,7 @@ long place_body_particles(const BodyParticleModel& model, const std::vector<Body
     s.vx[j] = u.x(), s.vy[j] = u.y(), s.vz[j] = u.z();
     s.nx[j] = n_s.x(), s.ny[j] = n_s.y(), s.nz[j] = n_s.z();
     s.ax[j] = a.x(), s.ay[j] = a.y(), s.az[j] = a.z();
+    s.depth[j] = std::max(0.0, (model.offset[m] - model.surface_offset[m]).dot(model.normal[m]));
   }
   return capped;
 }

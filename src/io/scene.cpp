@@ -29,7 +29,7 @@ struct Context {
 
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
-                "density_diffusion", "kernel", "pressure_gradient_kernel"});
+                "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity"});
   FluidSpec spec;
   spec.density = f["density"].positive_or(spec.density);
   const Field bulk = f["bulk_modulus"], sound = f["sound_speed"];
@@ -49,6 +49,11 @@ FluidSpec read_fluid(const Field& f) {
     spec.pressure_kernel = f["pressure_gradient_kernel"].word<PressureKernelKind>(
         {{"anti-clustering", PressureKernelKind::AntiClustering},
          {"same", PressureKernelKind::Same}});
+  if (f["body_continuity"].exists())
+    spec.body_continuity = f["body_continuity"].word<BodyContinuityKind>(
+        {{"mirrored-flow", BodyContinuityKind::MirroredFlow},
+         {"mirrored-flow-shepard", BodyContinuityKind::MirroredFlowShepard},
+         {"own-velocity", BodyContinuityKind::OwnVelocity}});
   return spec;
 }
 

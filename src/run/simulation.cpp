@@ -8,6 +8,7 @@
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
+#include "flotsam/sph/mirror_velocity_Marrone2011.hpp"
 
 namespace flotsam {
 namespace {
@@ -34,6 +35,15 @@ BodyKinematics kinematics_of(const ScriptedMotion& m) {
   kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
   kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
   return kin;
+}
+
+BodyContinuity body_continuity(BodyContinuityKind k) {
+  switch (k) {
+    case BodyContinuityKind::MirroredFlowShepard: return BodyContinuity::MirrorShepard;
+    case BodyContinuityKind::OwnVelocity: return BodyContinuity::OwnVelocity;
+    case BodyContinuityKind::MirroredFlow: break;
+  }
+  return BodyContinuity::MirrorLinear;
 }
 
 Box grown(Box b, double margin, int dim) {
@@ -67,6 +77,7 @@ Simulation::Simulation(const Scene& scene) {
                    : k.base;
   k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
   state_.t = scene.time.start;
+  k.body_continuity = body_continuity(scene.fluid.body_continuity);
 
   build_frontiers();
   build_bodies();
@@ -361,6 +372,8 @@ void Simulation::evaluate_rates() {
   if (state_.solids.size() > 0) {
     StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
+    if (bodies && model_.k.body_continuity != BodyContinuity::OwnVelocity)
+      compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solids);
   }
   {
     StageTimer timer{state_.stage_seconds, "fluid-rates"};

@@ -246,6 +246,7 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
   const double visc = k.alpha * c * h;
   const double diffusion = 2.0 * k.delta * h * c;
   const double gx = k.g.x(), gy = k.g.y(), gz = k.g.z();
+  const bool mirrored = k.body_continuity != BodyContinuity::OwnVelocity;
   const double* x = f.x.data();
   const double* y = f.y.data();
   const double* z = f.z.data();
@@ -322,11 +323,20 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             axi += pressure * dx;
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;
-            // eq. (12): 2 rho_a [(u_s - u_a).n_s] (n_s . r_sa) F V_s, r_sa = -r_as.
-            const double un =
-                (s.vx[j] - vxi) * s.nx[j] + (s.vy[j] - vyi) * s.ny[j] + (s.vz[j] - vzi) * s.nz[j];
             const double n_dot_r = -(s.nx[j] * dx + s.ny[j] * dy + s.nz[j] * dz);
-            drho += 2.0 * rhoi * un * n_dot_r * fc * vs;
+            if (mirrored && s.kind[j] == 1 && n_dot_r > 0.0) {
+              // eq. (12) with the mirrored flow u_g of the body particle (Marrone 2011):
+              // rho_a V_s (u_a - u_g) . grad_a W, grad_a W = r_as F.
+              const double u_dot_r = (vxi - s.gx[j]) * dx +
+                                     (Dim == 3 ? (vyi - s.gy[j]) * dy : 0.0) +
+                                     (vzi - s.gz[j]) * dz;
+              drho += rhoi * u_dot_r * fc * vs;
+            } else {
+              // eq. (12): 2 rho_a [(u_s - u_a).n_s] (n_s . r_sa) F V_s, r_sa = -r_as.
+              const double un = (s.vx[j] - vxi) * s.nx[j] + (s.vy[j] - vyi) * s.ny[j] +
+                                (s.vz[j] - vzi) * s.nz[j];
+              drho += 2.0 * rhoi * un * n_dot_r * fc * vs;
+            }
           }
         }
       }

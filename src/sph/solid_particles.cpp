@@ -5,7 +5,7 @@ namespace flotsam {
 void SolidParticles::push_back(const Vec3& pos, const Vec3& normal_into_solid, double vol,
                                std::int8_t k, std::int32_t b, std::int32_t source_index) {
   x.push_back(pos.x()), y.push_back(pos.y()), z.push_back(pos.z());
-  for (auto* a : {&vx, &vy, &vz, &ax, &ay, &az, &p}) a->push_back(0.0);
+  for (auto* a : {&vx, &vy, &vz, &ax, &ay, &az, &p, &depth, &gx, &gy, &gz}) a->push_back(0.0);
   nx.push_back(normal_into_solid.x()), ny.push_back(normal_into_solid.y());
   nz.push_back(normal_into_solid.z());
   volume.push_back(vol);
@@ -24,7 +24,8 @@ void gather(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
 }  // namespace
 
 void SolidParticles::permute(const std::vector<std::uint32_t>& order) {
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &nx, &ny, &nz, &volume, &p})
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &nx, &ny, &nz, &volume, &p, &depth,
+                  &gx, &gy, &gz})
     gather(*a, order);
   gather(kind, order);
   gather(body, order);

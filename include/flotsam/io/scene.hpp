@@ -18,6 +18,14 @@ enum class KernelKind { CubicSpline, WendlandC2 };
 // The kernel whose gradient the fluid pressure term uses: SPHERA's anti-clustering kernel
 // (Gallati & Braschi) or the same kernel as everything else.
 enum class PressureKernelKind { AntiClustering, Same };
+// The velocity body particles show the free-slip continuity term eq. (12)
+// (sph/mirror_velocity_Marrone2011.hpp): `mirrored-flow`, the fluid velocity at each body
+// particle's mirror point (a linear fit), mirrored about the body's normal velocity, the
+// default, for which the divergence is exact for a linear flow up to the surface;
+// `mirrored-flow-shepard`, the same with a Shepard average; `own-velocity`, the paper's eq. (12)
+// as written (each fluid particle's own velocity mirrored), which misses the velocity gradient
+// along the surface and gives bodies a drag and an added mass far too large.
+enum class BodyContinuityKind { MirroredFlow, MirroredFlowShepard, OwnVelocity };
 enum class FrontierKind { SemiAnalytic, Particles };
 // Which side of a frontier's surface holds the fluid: inside a tank, outside an obstacle.
 enum class FluidSide { Inside, Outside };
@@ -40,6 +48,7 @@ struct FluidSpec {
   double density_diffusion = 0.1;  // delta-SPH delta; 0 switches it off
   KernelKind kernel = KernelKind::CubicSpline;
   PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
+  BodyContinuityKind body_continuity = BodyContinuityKind::MirroredFlow;
 };
 
 struct ResolutionSpec {

@@ -10,6 +10,9 @@
 //             + sum_b m alpha c h (u_ab . r_ab) / (rho_bar (r^2 + eta^2)) r_ab F_c
 //                                       Monaghan viscosity, every pair (as SPHERA), beta = 0
 //             + g + frontier terms + solid terms
+// Solid terms: eq. (13) with p_s of eq. (14); eq. (12) with, for body particles, the mirrored
+// flow u_g of mirror_velocity_Marrone2011 as the neighbour velocity, rho_a V_s (u_a - u_g).r_as F_c,
+// where the fluid particle sees s ((x_s - x_a).n_s > 0), and eq. (12) as written elsewhere.
 // F_c is the base kernel's (cubic spline or Wendland), F_p the pressure kernel's (the
 // anti-clustering kernel by default); eta^2 = 0.01 h^2. The rates are evaluated at predicted
 // fields (pvx.., prho, p) and written to ax, ay, az, drho.
@@ -24,6 +27,12 @@
 #include "flotsam/sph/solid_particles.hpp"
 
 namespace flotsam {
+
+// The velocity a body particle shows the continuity term eq. (12) (see
+// mirror_velocity_Marrone2011.hpp): the fluid particle's own velocity mirrored (the paper's
+// eq. 12 as written), or the fluid velocity at the body particle's mirror point, mirrored,
+// interpolated by Shepard or by a linear fit (the default).
+enum class BodyContinuity { OwnVelocity, MirrorShepard, MirrorLinear };
 
 // Constant parameters of the fluid rates (part of the model).
 struct FluidConstants {
@@ -43,6 +52,7 @@ struct FluidConstants {
   // balanced exactly on the initial lattice. Semi-analytic wall integrals are exact and are
   // not scaled.
   double pressure_gradient_scale = 1.0;
+  BodyContinuity body_continuity = BodyContinuity::MirrorLinear;
 };
 
 // kappa = -(1/d) sum_b V_b |x_a - x_b|^2 F(r) over a lattice of spacing dx around a particle:

@@ -17,6 +17,10 @@ struct SolidParticles {
   std::vector<double> nx, ny, nz;  // unit normal n_s, pointing INTO the solid (out of the fluid)
   std::vector<double> volume;      // V_s = dx_s^d
   std::vector<double> p;           // pressure p_s of eq. (14), recomputed every step
+  std::vector<double> depth;       // body particles: distance under the surface along n_s
+                                   // (0 for walls); places the mirror point of eq. (12)
+  std::vector<double> gx, gy, gz;  // body particles: the mirrored fluid velocity that the
+                                   // continuity term eq. (12) sees (mirror_velocity_Marrone2011)
   std::vector<std::int8_t> kind;   // 1 body particle, 2 wall particle (fields.h5 codes)
   std::vector<std::int32_t> body;  // body index, -1 for walls
   std::vector<std::int32_t> source;  // body particles: index m in BodyParticleModel; -1 walls
