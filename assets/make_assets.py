@@ -72,3 +72,10 @@ if __name__ == "__main__":
     write_obj("wedge-20deg-0.61m-prism.obj",
               "Wedge of 20 deg deadrise, base 0.61 m, height %.4f m (keel down), prism along y, "
               "centroid at the origin: the keel is %.9g m below it." % (top, c[1]), v, f)
+    # Stress cases (cases/stress): a 0.04 m square, and a plate thinner than 2h, both 2D prisms.
+    v, f = box(0.04, 0.1, 0.04)
+    write_obj("square-0.04-prism.obj", "A 0.04 m square (x, z) extruded along y, centred (stress cases, 2D).", v, f)
+    v, f = box(0.12, 0.1, 0.006)
+    write_obj("plate-0.12x0.006-prism.obj",
+              "A plate 0.12 m long and 0.006 m thick (x, z), extruded along y, centred (stress: thin-plate).",
+              v, f)

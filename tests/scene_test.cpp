@@ -276,9 +276,9 @@ TEST(SceneErrors, UnknownKeyNamesTheNearestOne) {
                {"did you mean 'h_over_dx'?"});
 }
 
-TEST(SceneErrors, CheckpointsAreRefusedUntilTheyExist) {
-  expect_error(minimal({}, {"output: {checkpoint_every: 0.5}"}), 7, "output.checkpoint_every",
-               {"checkpoints are not written"});
+TEST(SceneErrors, NegativeCheckpointIntervalIsRefused) {
+  expect_error(minimal({}, {"output: {checkpoint_every: -0.5}"}), 7, "output.checkpoint_every",
+               {"-0.5"});
 }
 
 TEST(SceneErrors, RepeatedKey) {

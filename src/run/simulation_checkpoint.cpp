@@ -52,7 +52,8 @@ Checkpoint Simulation::snapshot() const {
   const std::pair<const char*, const std::vector<double>*> solid[] = {
       {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
       {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
-      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}};
+      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}, {"depth", &p.depth},
+      {"gx", &p.gx}, {"gy", &p.gy}, {"gz", &p.gz}};
   for (const auto& [name, v] : solid) c.reals[std::string("solid_") + name] = *v;
   c.integers["solid_kind"] = widened(p.kind);
   c.integers["solid_body"] = widened(p.body);
@@ -104,7 +105,8 @@ void Simulation::restore(const Checkpoint& c) {
   const std::pair<const char*, std::vector<double>*> solid[] = {
       {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
       {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
-      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}};
+      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}, {"depth", &p.depth},
+      {"gx", &p.gx}, {"gy", &p.gy}, {"gz", &p.gz}};
   if (m > 0) {
     for (const auto& [name, v] : solid) *v = c.real(std::string("solid_") + name, m);
     narrowed(c.integer("solid_kind", m), p.kind);
