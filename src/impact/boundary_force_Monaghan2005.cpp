@@ -1,9 +1,12 @@
 #include "flotsam/impact/boundary_force_Monaghan2005.hpp"
 
+#include "flotsam/core/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -82,8 +85,10 @@ std::vector<ContactFace> contact_faces(const WallGeometry& walls) {
 }
 
 BoundaryForceContacts::BoundaryForceContacts(const BodySetup& setup, const WallGeometry& walls,
-                                             double h, double dx_s, int dim)
-    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), dim_(dim) {
+                                             double h, double dx_s, int dim,
+                                             std::vector<std::string> frontier_names)
+    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), dim_(dim),
+      frontier_names_(std::move(frontier_names)) {
   const BodyParticleModel& pm = setup.particles;
   for (const BodyModel& b : setup.bodies) {
     Surface s;
@@ -94,10 +99,13 @@ BoundaryForceContacts::BoundaryForceContacts(const BodySetup& setup, const WallG
     for (std::uint32_t m = b.first; m < b.first + b.count; ++m)
       if (pm.area[m] > 0.0) s.offset.push_back(pm.offset[m]), s.normal.push_back(pm.normal[m]);
     surfaces_.push_back(std::move(s));
+    body_names_.push_back(b.name);
   }
   const std::size_t nb = surfaces_.size();
   face_speed_.assign(nb * faces_.size(), 0.0);
   body_speed_.assign(nb * nb, 0.0);
+  face_work_.assign(face_speed_.size(), Work{});
+  body_work_.assign(body_speed_.size(), Work{});
   now_.resize(nb);
   int dynamic = 0;
   for (const Surface& s : surfaces_) dynamic += s.mass > 0.0;
@@ -117,16 +125,21 @@ double BoundaryForceContacts::held_body_speed(int a, int b) const {
 std::vector<double> BoundaryForceContacts::held_speeds() const {
   std::vector<double> all = face_speed_;
   all.insert(all.end(), body_speed_.begin(), body_speed_.end());
+  for (const std::vector<Work>* works : {&face_work_, &body_work_})
+    for (const Work& w : *works) all.insert(all.end(), {w.done, w.last_power});
   return all;
 }
 
 void BoundaryForceContacts::restore_held_speeds(const std::vector<double>& speeds) {
-  if (speeds.size() != face_speed_.size() + body_speed_.size())
+  const std::size_t held = face_speed_.size() + body_speed_.size();
+  if (speeds.size() != 3 * held)
     throw std::invalid_argument("held impact velocities: " + std::to_string(speeds.size()) +
-                                " values for a model that holds " +
-                                std::to_string(face_speed_.size() + body_speed_.size()));
+                                " values for a model that holds " + std::to_string(3 * held));
   std::copy(speeds.begin(), speeds.begin() + face_speed_.size(), face_speed_.begin());
-  std::copy(speeds.begin() + face_speed_.size(), speeds.end(), body_speed_.begin());
+  std::copy(speeds.begin() + face_speed_.size(), speeds.begin() + held, body_speed_.begin());
+  std::size_t k = held;
+  for (std::vector<Work>* works : {&face_work_, &body_work_})
+    for (Work& w : *works) w.done = speeds[k++], w.last_power = speeds[k++];
 }
 
 Box BoundaryForceContacts::world_box(int body, const BodyKinematics& kin) const {
@@ -153,8 +166,29 @@ void BoundaryForceContacts::place(int body, const BodyKinematics& kin) {
   }
 }
 
+// A quarter of the approach energy: an elastic impact returns its work to within a few percent
+// (2-10 % at the dry cases' resolutions, falling with dx_s), a pumping contact grows without bound.
+constexpr double kPumpedEnergy = 0.25;
+
+void BoundaryForceContacts::account(Work& w, double power, double held, double mass,
+                                    const std::string& pair) {
+  w.done += 0.5 * (w.last_power + power) * dt_;
+  w.last_power = power;
+  const double approach_energy = 0.5 * mass * held * held;
+  if (held > 0.0 && w.done > kPumpedEnergy * approach_energy) {
+    std::ostringstream m;
+    m << "the boundary-force contact " << pair << " gave back " << w.done
+      << " J more than it took (approach energy " << approach_energy << " J, held impact velocity "
+      << held << " m/s): the bodies are pressed into the contact (resting, stacked, or pushed by "
+         "the flow), which the paper's elastic model cannot hold and would eject them. Use "
+         "impact.model: bullet for resting and pressed contacts";
+    throw UnstableRun(m.str());
+  }
+}
+
 void BoundaryForceContacts::evaluate(const std::vector<BodyKinematics>& kin,
-                                     std::vector<BodyLoad>& loads) {
+                                     std::vector<BodyLoad>& loads, double dt) {
+  dt_ = dt;
   const int nb = static_cast<int>(surfaces_.size());
   loads.assign(nb, BodyLoad{});
   pairs_in_reach_ = 0;
@@ -187,6 +221,7 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
     const ContactFace& face = faces_[f];
     if (!within(box, face.bounds, reach)) {
       held = 0.0;  // apart by more than 2h: the next approach starts afresh (eq. 16)
+      face_work_[body * nf + f] = Work{};
       continue;
     }
     place(body, kin);
@@ -206,6 +241,7 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
     }
     if (in.weights == 0.0) {
       held = 0.0;
+      face_work_[body * nf + f] = Work{};
       continue;
     }
     held = std::max(held, in.approach);  // eq. (16): the largest approach speed since it began
@@ -221,8 +257,16 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
     // eq. (17) for a frontier: the pair of the body's whole mass at the smallest distance.
     const double alpha =
         s.mass * monaghan_gamma(in.r_min / h_) / in.r_min / in.weights / seen_most;
-    load.force += alpha * 2.0 * u * u * in.sum_force;
-    load.moment += alpha * 2.0 * u * u * in.sum_moment;
+    const Vec3 force = alpha * 2.0 * u * u * in.sum_force;
+    const Vec3 moment = alpha * 2.0 * u * u * in.sum_moment;
+    load.force += force;
+    load.moment += moment;
+    const int frontier = faces_[in.face].frontier;
+    const std::string wall = frontier >= 0 && frontier < static_cast<int>(frontier_names_.size())
+                                 ? "frontier '" + frontier_names_[frontier] + "'"
+                                 : "a frontier";
+    account(face_work_[body * nf + in.face], force.dot(kin.velocity) + moment.dot(kin.angular_velocity),
+            u, s.mass, "of body '" + body_names_[body] + "' with " + wall);
   }
 }
 
@@ -233,8 +277,10 @@ void BoundaryForceContacts::body_and_body(int a, int b, const std::vector<BodyKi
   double& held = body_speed_[static_cast<std::size_t>(a) * surfaces_.size() + b];
   const double reach = 2.0 * h_;
   const Box box_a = world_box(a, kin[a]), box_b = world_box(b, kin[b]);
+  Work& work = body_work_[static_cast<std::size_t>(a) * surfaces_.size() + b];
   if (!within(box_a, box_b, reach)) {
     held = 0.0;
+    work = Work{};
     return;
   }
   place(a, kin[a]);
@@ -296,6 +342,7 @@ void BoundaryForceContacts::body_and_body(int a, int b, const std::vector<BodyKi
   }
   if (weights == 0.0) {
     held = 0.0;
+    work = Work{};
     return;
   }
   ++pairs_in_reach_;
@@ -307,6 +354,11 @@ void BoundaryForceContacts::body_and_body(int a, int b, const std::vector<BodyKi
   load_a.moment += scale * moment_a;
   load_b.force -= scale * force;
   load_b.moment += scale * moment_b;
+  const double power = scale * (force.dot(kin[a].velocity - kin[b].velocity) +
+                                moment_a.dot(kin[a].angular_velocity) +
+                                moment_b.dot(kin[b].angular_velocity));
+  account(work, power, held, mu_ab,
+          "between bodies '" + body_names_[a] + "' and '" + body_names_[b] + "'");
 }
 
 }  // namespace flotsam

@@ -182,7 +182,10 @@ void Simulation::build_bodies() {
     }
   }
   if (scene.impact.model == ImpactModel::BoundaryForce) {
-    auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(), k.dim);
+    std::vector<std::string> frontier_names;
+    for (const FrontierSpec& f : scene.frontiers) frontier_names.push_back(f.name);
+    auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(),
+                                                         k.dim, frontier_names);
     if (model->any_pair()) state_.contacts = std::move(model);
   }
   state_.body_loads.assign(setup.bodies.size(), BodyLoad{});
@@ -273,6 +276,17 @@ void Simulation::check_bodies_in_domain() const {
     m << "body '" << model_.bodies.bodies[b].name << "' left the domain: its centre reached "
       << point_text(c) << " at t = " << state_.t << " s (step " << state_.steps << "); the domain is "
       << point_text(d.min) << " - " << point_text(d.max) << ". Enlarge 'domain' if it really goes there";
+    throw UnstableRun(m.str());
+  }
+}
+
+// The paper's impact forces at t; a contact that pumps energy stops the run, said with when.
+void Simulation::evaluate_contacts() {
+  try {
+    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads, state_.dt_now);
+  } catch (const UnstableRun& e) {
+    std::ostringstream m;
+    m << e.what() << " (at t = " << state_.t << " s, step " << state_.steps << ")";
     throw UnstableRun(m.str());
   }
 }
@@ -447,7 +461,7 @@ void Simulation::evaluate_rates() {
   if (model_.dry) {  // no fluid: no fluid loads, only contacts
     if (state_.contacts) {
       StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
-      state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads);
+      evaluate_contacts();
     }
     return;
   }
@@ -480,7 +494,7 @@ void Simulation::evaluate_rates() {
   }
   if (state_.contacts) {
     StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
-    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads);
+    evaluate_contacts();
   }
 }
 
@@ -520,6 +534,7 @@ void Simulation::step() {
   }
   // Land exactly on the end time rather than overshooting it.
   if (state_.t + dt > t_end) dt = std::max(t_end - state_.t, 1e-12 * dt);
+  state_.dt_now = dt;
   const double half = 0.5 * dt;
   {
     StageTimer timer{state_.stage_seconds, "integrate"};

@@ -15,5 +15,5 @@ bodies:
   # 1 mm gaps: a body may not start touching another or the floor.
   - {name: lower, mesh: ../../../assets/square-0.04-prism.obj, density: 2000, position: [0.15, 0.021]}
   - {name: upper, mesh: ../../../assets/square-0.04-prism.obj, density: 2000, position: [0.15, 0.062]}
-impact: {model: boundary-force}
+impact: {model: bullet, restitution: 0.0, friction: 0.5}   # resting contacts: README.md
 output: {every: 0.1, bodies_every: 0.01}

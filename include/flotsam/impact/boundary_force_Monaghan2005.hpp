@@ -14,6 +14,14 @@
 // Frontier "faces" are planar polygons: the triangles of one frontier that share a plane are one
 // face, so that a particle above the diagonal of a box's wall is counted once.
 //
+// Where it fails, and how that is caught: the force is conservative only while u_perp stays fixed.
+// A body pressed into a contact by other forces (the flow, gravity on a resting stack) keeps
+// approaching, so u_perp keeps growing and the rebound returns more than the approach took: the
+// contact pumps energy into the body until it is thrown off. The work of each contact is
+// therefore integrated over the contact; once it exceeds a quarter of the approach energy
+// (1/2 mu u_perp^2) the run stops (UnstableRun) naming the pair, instead of ejecting the body
+// silently. Resting and pressed contacts need impact.model: bullet.
+//
 // Cost: a body pair or a body-face pair is searched only when their bounding boxes come within 2h
 // (the set-up bounds of a body carried by its pose); a scene where nothing comes near pays a few
 // box tests per step.
@@ -48,16 +56,20 @@ std::vector<ContactFace> contact_faces(const WallGeometry& walls);
 // velocities u_perp (state, eq. 16). One object per simulation; not shared between threads.
 class BoundaryForceContacts {
  public:
+  // frontier_names: the scene's, indexed like WallFace::frontier (for messages).
   BoundaryForceContacts(const BodySetup& setup, const WallGeometry& walls, double h, double dx_s,
-                        int dim);
+                        int dim, std::vector<std::string> frontier_names = {});
 
   // Whether anything may ever touch: two bodies, or a body and a frontier face.
   bool any_pair() const { return any_pair_; }
 
   // The contact force and moment (about its centre of mass) on every body at the kinematics
-  // `kin` (at time t), into `loads` (overwritten, one per body); updates the held velocities.
-  // Kinematic bodies count as infinitely heavy; their own loads are reported but never applied.
-  void evaluate(const std::vector<BodyKinematics>& kin, std::vector<BodyLoad>& loads);
+  // `kin` (at time t), into `loads` (overwritten, one per body); updates the held velocities and
+  // the work of each contact over the `dt` since the last evaluation (0 at the first). Kinematic
+  // bodies count as infinitely heavy; their own loads are reported but never applied. Throws
+  // UnstableRun when a contact has pumped energy into its bodies (see above).
+  void evaluate(const std::vector<BodyKinematics>& kin, std::vector<BodyLoad>& loads,
+                double dt = 0.0);
 
   // How many body-face and body-body pairs were within reach at the last evaluate (for tests and
   // the run log).
@@ -69,8 +81,8 @@ class BoundaryForceContacts {
 
   const std::vector<ContactFace>& faces() const { return faces_; }
 
-  // Checkpoints: every held velocity (body-face, then body-body), and their restoration (a list of
-  // another length is a checkpoint of another scene: std::invalid_argument).
+  // Checkpoints: every held velocity (body-face, then body-body) and the contacts' work, and their
+  // restoration (a list of another length is a checkpoint of another scene: std::invalid_argument).
   std::vector<double> held_speeds() const;
   void restore_held_speeds(const std::vector<double>& speeds);
 
@@ -88,6 +100,11 @@ class BoundaryForceContacts {
 
   void place(int body, const BodyKinematics& kin);
   Box world_box(int body, const BodyKinematics& kin) const;
+  // The work of one contact: trapezoidal in time, with its power at the last evaluation.
+  struct Work {
+    double done = 0.0, last_power = 0.0;
+  };
+  void account(Work& w, double power, double held, double mass, const std::string& pair);
   void body_and_faces(int body, const BodyKinematics& kin, BodyLoad& load);
   void body_and_body(int a, int b, const std::vector<BodyKinematics>& kin, BodyLoad& load_a,
                      BodyLoad& load_b);
@@ -100,6 +117,9 @@ class BoundaryForceContacts {
   int pairs_in_reach_ = 0;
   std::vector<double> face_speed_;  // [body * faces + face]
   std::vector<double> body_speed_;  // [a * bodies + b], a < b
+  std::vector<Work> face_work_, body_work_;  // indexed as the speeds
+  std::vector<std::string> body_names_, frontier_names_;
+  double dt_ = 0.0;
   std::vector<std::vector<Particle>> now_;  // scratch: each body's surface particles this step
 };
 

@@ -73,6 +73,7 @@ struct State {
   RateDiagnostics diagnostics;
   double t = 0.0;
   double dt = 0.0;         // of the last step
+  double dt_now = 0.0;     // of the step being taken (0 before the first)
   double dt_first = 0.0;
   long steps = 0;
   // Rigid bodies (empty without them).
@@ -128,6 +129,7 @@ class Simulation {
   void check_state() const;
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
+  void evaluate_contacts();
 
   Model model_;
   State state_;
