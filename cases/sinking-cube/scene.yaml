@@ -13,6 +13,9 @@ fluid_blocks:
   - box: {min: [0, 0, 0], max: [0.15, 0.14, 0.131]}
 bodies:
   - {name: cube, mesh: ../../assets/cube-0.02.obj, density: 2120, position: [0.075, 0.07, 0.131]}
+# The cube reaches the floor just after the data ends (0.40 s); Bullet's contacts hold it there
+# (the paper's elastic model bounces it: `flotsam compare-impact`, README.md).
+impact: {model: bullet, restitution: 0.0, friction: 0.5}
 output: {every: 0.02, probes_every: 0.005, bodies_every: 0.002}
 validation:
   dx: [0.005, 0.004, 0.003]

@@ -66,11 +66,21 @@ void write_probes(ProbesWriter& writer, const Simulation& sim) {
     for (const ProbeValue& v : measure_probe(probe, ctx)) writer.write(s.t, probe.name, v.quantity, v.value);
 }
 
-// One row per body: its state at t, the fluid's load on it (eq. 7-8) and the contact force (the
-// paper's eq. 15-18 at t, or what Bullet's contacts did over the last step; 0 with impact.model
-// none).
-void write_bodies(BodiesWriter& writer, const Simulation& sim) {
+// What the last bodies.csv rows were written with: the contact force reported is the mean since.
+struct LastBodyRow {
+  double t = 0.0;
+  std::vector<Vec3> impulses;
+  bool written = false;
+};
+
+// One row per body: its state at t, the fluid's load on it (eq. 7-8) and the contact force: the
+// mean since the previous row (Bullet's impulses act within single steps; the paper's force is
+// smooth), the force at t on the first row; 0 with impact.model none.
+void write_bodies(BodiesWriter& writer, const Simulation& sim, LastBodyRow& last) {
   const State& s = sim.state();
+  const std::vector<Vec3> impulses =
+      s.contact_impulses.empty() ? std::vector<Vec3>(s.contact_loads.size(), Vec3::Zero())
+                                 : s.contact_impulses;
   const std::vector<BodyModel>& bodies = sim.model().bodies.bodies;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const BodyKinematics& k = s.body_kinematics[i];
@@ -82,9 +92,12 @@ void write_bodies(BodiesWriter& writer, const Simulation& sim) {
     row.angular_velocity = k.angular_velocity;
     row.fluid_force = s.body_loads[i].force;
     row.fluid_moment = s.body_loads[i].moment;
-    row.contact_force = s.contact_loads[i].force;
+    row.contact_force = last.written && s.t > last.t
+                            ? ((impulses[i] - last.impulses[i]) / (s.t - last.t)).eval()
+                            : s.contact_loads[i].force;
     writer.write(s.t, row);
   }
+  last = {s.t, impulses, true};
 }
 
 // Output times on a fixed grid t_start + k * every, robust to rounding.
@@ -174,11 +187,21 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     const std::vector<std::int64_t>& next = resumed->integer("output_schedules", schedules.size());
     for (std::size_t i = 0; i < schedules.size(); ++i) schedules[i]->next = static_cast<long>(next[i]);
   }
+  LastBodyRow last_row;
+  if (resumed) {  // the rows before the checkpoint were written with these
+    const std::vector<double>& r = resumed->real("last_body_row");
+    last_row.written = r.size() >= 1 && r[0] > 0.0;
+    last_row.t = r.size() >= 2 ? r[1] : 0.0;
+    for (std::size_t k = 2; k + 2 < r.size(); k += 3) last_row.impulses.emplace_back(r[k], r[k + 1], r[k + 2]);
+  }
   auto save_checkpoint = [&]() {
     Checkpoint c = sim->snapshot();
     c.version = flotsam_version();
     std::vector<std::int64_t>& next = c.integers["output_schedules"];
     for (const Schedule* s : schedules) next.push_back(s->next);
+    std::vector<double>& r = c.reals["last_body_row"];
+    r = {last_row.written ? 1.0 : 0.0, last_row.t};
+    for (const Vec3& v : last_row.impulses) r.insert(r.end(), {v.x(), v.y(), v.z()});
     write_checkpoint(options.out_dir / "checkpoint.h5", c);
   };
   Progress progress(scene.time.start, scene.time.end, !options.quiet);
@@ -187,9 +210,12 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   auto emit = [&]() {
     const auto t0 = std::chrono::steady_clock::now();
     const double t = sim->state().t;
-    if (fields && frame_times.due(t)) write_frame(*fields, *sim), frame_times.advance(t);
+    if (fields && frame_times.due(t)) {
+      sim->prepare_frame();
+      write_frame(*fields, *sim), frame_times.advance(t);
+    }
     if (probes && probe_times.due(t)) write_probes(*probes, *sim), probe_times.advance(t);
-    if (bodies && body_times.due(t)) write_bodies(*bodies, *sim), body_times.advance(t);
+    if (bodies && body_times.due(t)) write_bodies(*bodies, *sim, last_row), body_times.advance(t);
     output_seconds["output"] +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };

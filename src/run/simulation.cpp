@@ -90,8 +90,7 @@ Simulation::Simulation(const Scene& scene) {
   std::vector<std::string>& st = model_.stages;
   if (wet) st.push_back("neighbour-grid");
   if (bodies) st.push_back(rigid_stage());
-  if (bodies) st.push_back("body-particles");
-  if (bodies && wet) st.push_back("body-pressure");
+  if (bodies && wet) st.insert(st.end(), {"body-particles", "body-pressure"});
   else if (wet && state_.solids.size() > 0)
     st.push_back("particle-wall-pressure");
   if (wet) st.push_back("fluid-rates");
@@ -278,6 +277,13 @@ void Simulation::check_bodies_in_domain() const {
       << point_text(d.min) << " - " << point_text(d.max) << ". Enlarge 'domain' if it really goes there";
     throw UnstableRun(m.str());
   }
+}
+
+void Simulation::prepare_frame() {
+  if (!model_.dry || model_.bodies.bodies.empty()) return;
+  StageTimer timer{state_.stage_seconds, "output"};
+  place_body_particles(model_.bodies.particles, state_.body_kinematics, model_.acceleration_cap,
+                       state_.solids);
 }
 
 // The paper's impact forces at t; a contact that pumps energy stops the run, said with when.
@@ -550,18 +556,14 @@ void Simulation::step() {
       StageTimer timer{state_.stage_seconds, rigid_stage()};
       advance_bodies(dt);
     }
-    if (model_.dry) {
-      {  // only for the frames: no fluid reads them
-        StageTimer timer{state_.stage_seconds, "body-particles"};
-        place_body_particles(model_.bodies.particles, state_.body_kinematics,
-                             model_.acceleration_cap, state_.solids);
-      }
+    if (model_.dry) {  // no fluid reads the body particles: placed for frames only (prepare_frame)
       state_.t += dt;
       {
         StageTimer watch{state_.stage_seconds, "watchdog"};
         check_bodies_in_domain();
       }
       evaluate_rates();
+      add_contact_impulses(dt);
       state_.dt = dt;
       ++state_.steps;
       return;
@@ -589,10 +591,20 @@ void Simulation::step() {
       f.rho[i] += half * f.drho[i];
     }
   }
+  if (state_.world) add_contact_impulses(dt);
   state_.dt = dt;
   ++state_.steps;
   StageTimer timer{state_.stage_seconds, "watchdog"};
   check_state();
+}
+
+// Bullet's contact impulses act within single steps, which output rows rarely fall on: what
+// bodies.csv reports is the mean contact force since the previous row, from this running sum
+// (the paper's force at the step's end, or what Bullet's step did, times dt).
+void Simulation::add_contact_impulses(double dt) {
+  state_.contact_impulses.resize(state_.contact_loads.size(), Vec3::Zero());
+  for (std::size_t b = 0; b < state_.contact_loads.size(); ++b)
+    state_.contact_impulses[b] += dt * state_.contact_loads[b].force;
 }
 
 void Simulation::check_state() const {

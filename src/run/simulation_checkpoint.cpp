@@ -80,6 +80,7 @@ Checkpoint Simulation::snapshot() const {
       put(loads, l->force);
       put(loads, l->moment);
     }
+    put(loads, b < s.contact_impulses.size() ? s.contact_impulses[b] : Vec3::Zero());
   }
   if (s.contacts) c.reals["held_impact_speeds"] = s.contacts->held_speeds();
   return c;
@@ -117,7 +118,8 @@ void Simulation::restore(const Checkpoint& c) {
   if (nb > 0) {
     const std::vector<double>& kin = c.real("body_kinematics", 24 * nb);
     const std::vector<double>& bullet = c.real("body_bullet", 31 * nb);
-    const std::vector<double>& loads = c.real("body_loads", 12 * nb);
+    const std::vector<double>& loads = c.real("body_loads", 15 * nb);
+    s.contact_impulses.assign(nb, Vec3::Zero());
     std::size_t i = 0, j = 0, l = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       BodyKinematics& k = s.body_kinematics[b];
@@ -144,6 +146,7 @@ void Simulation::restore(const Checkpoint& c) {
         ld->force = take(loads, l);
         ld->moment = take(loads, l);
       }
+      s.contact_impulses[b] = take(loads, l);
     }
   }
   if (s.contacts) {

@@ -82,6 +82,7 @@ struct State {
   std::vector<BodyLoad> body_loads;             // from the fluid, at t (eq. 7-8)
   std::vector<BodyLoad> contact_loads;          // from contacts: at t (boundary-force), or over
                                                 // the last step (bullet)
+  std::vector<Vec3> contact_impulses;           // running sum of contact force x dt, per body
   // The paper's impact model, with its held impact velocities (eq. 16); only when the scene
   // uses it and something can touch.
   std::unique_ptr<BoundaryForceContacts> contacts;
@@ -110,6 +111,9 @@ class Simulation {
   Checkpoint snapshot() const;
   void restore(const Checkpoint& checkpoint);
 
+  // Before a particle frame is written: a dry scene (no fluid) moves its body particles only then.
+  void prepare_frame();
+
   // The dt the next step will take.
   double next_dt() const;
 
@@ -130,6 +134,7 @@ class Simulation {
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
   void evaluate_contacts();
+  void add_contact_impulses(double dt);
 
   Model model_;
   State state_;
