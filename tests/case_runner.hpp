@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "flotsam/io/scene.hpp"
@@ -18,15 +19,22 @@ namespace fs = std::filesystem;
 
 inline const fs::path kSource = FLOTSAM_SOURCE_DIR;
 
+// Per process: two test runs on one machine (ctest -j, a sanitizer build beside a normal one) must
+// not share output directories.
+inline fs::path scratch_dir(const std::string& name) {
+  return fs::temp_directory_path() /
+         ("flotsam-cases-" + std::to_string(getpid()) + "-" + name);
+}
+
 inline fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("flotsam-cases-" + name);
+  const fs::path d = scratch_dir(name);
   fs::remove_all(d);
   return d;
 }
 
 // Runs the flotsam binary; returns its exit code, with stderr captured in *err.
 inline int run_flotsam(const std::string& args, std::string* err = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "flotsam-cases-stderr.txt";
+  const fs::path log = scratch_dir("stderr.txt");
   const std::string cmd = std::string(FLOTSAM_BINARY) + " " + args + " 2> " + log.string();
   const int status = std::system(cmd.c_str());
   if (err) {

@@ -76,8 +76,7 @@ TEST(ImpactCases, OffCentreCubesSpinAndKeepMomentumAndEnergyWithBothModels) {
   }
   // They spin: the left cube's final angular speed (bodies.csv) is far from 0.
   for (const std::string model : {"boundary-force", "bullet"}) {
-    std::istringstream in(read(fs::temp_directory_path() / "flotsam-cases-impact-body-body-offset" /
-                               model / "bodies.csv"));
+    std::istringstream in(read(scratch_dir("impact-body-body-offset") / model / "bodies.csv"));
     std::string line, last_left;
     while (std::getline(in, line))
       if (line.find(",left,") != std::string::npos) last_left = line;
