@@ -34,7 +34,7 @@ Outcome run_stress(const std::string& name, const std::vector<std::string>& sets
   o.summary = read(dir / "summary.json");
   o.tracks = read_body_tracks(dir / "bodies.csv");
   const Scene scene = load_scene(scene_file, overrides);
-  WallGeometry walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
+  const WallGeometry walls = build_all_wall_geometry(scene);
   const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
   o.penetration = analyse_impacts(o.tracks, setup, walls, scene.dimensions, false).largest_penetration;
   o.body_dx = scene.body_dx();

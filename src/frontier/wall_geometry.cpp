@@ -86,6 +86,16 @@ Box WallGeometry::bounds() const {
   return box;
 }
 
+WallGeometry joined(WallGeometry a, const WallGeometry& b) {
+  a.faces.insert(a.faces.end(), b.faces.begin(), b.faces.end());
+  return a;
+}
+
+WallGeometry build_all_wall_geometry(const Scene& scene) {
+  return joined(build_wall_geometry(scene, FrontierKind::SemiAnalytic),
+                build_wall_geometry(scene, FrontierKind::Particles));
+}
+
 WallGeometry build_wall_geometry(const Scene& scene, FrontierKind kind) {
   WallGeometry walls;
   walls.dim = scene.dimensions;

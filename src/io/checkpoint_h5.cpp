@@ -46,11 +46,13 @@ InputError bad(const std::filesystem::path& file, const std::string& what) {
   return InputError(file.string() + ": " + what);
 }
 
-}  // namespace
-
-const std::vector<double>& Checkpoint::real(const std::string& name, std::size_t size) const {
-  const auto it = reals.find(name);
-  if (it == reals.end()) throw bad(file, "this checkpoint has no '" + name + "'");
+// The array `name` of `arrays`, checked for presence and size (0: any).
+template <class T>
+const std::vector<T>& checked(const std::map<std::string, std::vector<T>>& arrays,
+                              const std::string& name, std::size_t size,
+                              const std::filesystem::path& file) {
+  const auto it = arrays.find(name);
+  if (it == arrays.end()) throw bad(file, "this checkpoint has no '" + name + "'");
   if (size && it->second.size() != size)
     throw bad(file, "'" + name + "' holds " + std::to_string(it->second.size()) +
                         " values where this scene needs " + std::to_string(size) +
@@ -58,15 +60,15 @@ const std::vector<double>& Checkpoint::real(const std::string& name, std::size_t
   return it->second;
 }
 
+}  // namespace
+
+const std::vector<double>& Checkpoint::real(const std::string& name, std::size_t size) const {
+  return checked(reals, name, size, file);
+}
+
 const std::vector<std::int64_t>& Checkpoint::integer(const std::string& name,
                                                      std::size_t size) const {
-  const auto it = integers.find(name);
-  if (it == integers.end()) throw bad(file, "this checkpoint has no '" + name + "'");
-  if (size && it->second.size() != size)
-    throw bad(file, "'" + name + "' holds " + std::to_string(it->second.size()) +
-                        " values where this scene needs " + std::to_string(size) +
-                        ": the checkpoint was written for another scene or resolution");
-  return it->second;
+  return checked(integers, name, size, file);
 }
 
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {

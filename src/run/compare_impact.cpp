@@ -46,9 +46,7 @@ int compare_impact(const std::filesystem::path& scene_file, const CompareImpactO
     const RunResult result = run_scene(scene, run);
     if (result.exit_code != 0) exit_code = result.exit_code;
     // The same set-up the run had: its bodies (mass, inertia, mesh) and all its frontiers.
-    WallGeometry walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
-    for (const WallFace& f : build_wall_geometry(scene, FrontierKind::Particles).faces)
-      walls.faces.push_back(f);
+    const WallGeometry walls = build_all_wall_geometry(scene);
     const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
     const std::vector<BodyTrack> tracks = read_body_tracks(run.out_dir / "bodies.csv");
     const ImpactReport report =

@@ -110,9 +110,7 @@ void Simulation::build_bodies() {
   const Scene& scene = model_.scene;
   if (scene.bodies.empty()) return;
   const FluidConstants& k = model_.k;
-  // Every frontier, of both kinds, for the overlap check.
-  WallGeometry all_walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
-  for (const WallFace& f : model_.particle_walls.faces) all_walls.faces.push_back(f);
+  const WallGeometry& all_walls = model_.all_walls;  // for the overlap check and the contacts
   // Body particles reach 2h under the surface: every fluid particle in the support of a
   // surface particle then sees a full solid (METHOD.md section 3).
   model_.bodies = flotsam::build_bodies(scene, all_walls, 2.0 * k.h);
@@ -327,6 +325,7 @@ void Simulation::build_frontiers() {
   const WallGeometry sa = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
   model_.particle_walls = build_wall_geometry(scene, FrontierKind::Particles);
   const WallGeometry& pw = model_.particle_walls;
+  model_.all_walls = joined(sa, pw);
   std::optional<Box> bounds;
   for (const WallGeometry* g : {&sa, &pw})
     if (!g->faces.empty()) bounds = bounds ? merged(*bounds, g->bounds()) : g->bounds();

@@ -11,6 +11,8 @@
 //  - the clock and counters.
 // Everything else is rebuilt from the scene, which is deterministic.
 #include <Eigen/Geometry>
+#include <array>
+#include <utility>
 
 #include "flotsam/core/errors.hpp"
 #include "flotsam/run/simulation.hpp"
@@ -34,6 +36,27 @@ void narrowed(const std::vector<std::int64_t>& from, std::vector<T>& to) {
   to.assign(from.begin(), from.end());
 }
 
+// The saved arrays of the fluid and of the solid particles, by name; F is the particle set or its
+// const view, so that snapshot and restore read one list.
+template <class F>
+auto fluid_fields(F& f) {
+  using V = decltype(&f.x);
+  return std::array<std::pair<const char*, V>, 11>{{{"x", &f.x}, {"y", &f.y}, {"z", &f.z},
+                                                    {"vx", &f.vx}, {"vy", &f.vy}, {"vz", &f.vz},
+                                                    {"rho", &f.rho}, {"ax", &f.ax}, {"ay", &f.ay},
+                                                    {"az", &f.az}, {"drho", &f.drho}}};
+}
+
+template <class S>
+auto solid_fields(S& p) {
+  using V = decltype(&p.x);
+  return std::array<std::pair<const char*, V>, 18>{
+      {{"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx},         {"vy", &p.vy},
+       {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az},         {"nx", &p.nx},
+       {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p},  {"depth", &p.depth},
+       {"gx", &p.gx}, {"gy", &p.gy}, {"gz", &p.gz}}};
+}
+
 }  // namespace
 
 Checkpoint Simulation::snapshot() const {
@@ -43,18 +66,10 @@ Checkpoint Simulation::snapshot() const {
   c.reals["clock"] = {s.t, s.dt, s.dt_first};
   c.integers["counters"] = {s.steps, s.capped_accelerations};
   const FluidParticles& f = s.fluid;
-  const std::pair<const char*, const std::vector<double>*> fluid[] = {
-      {"x", &f.x},   {"y", &f.y},   {"z", &f.z},   {"vx", &f.vx}, {"vy", &f.vy}, {"vz", &f.vz},
-      {"rho", &f.rho}, {"ax", &f.ax}, {"ay", &f.ay}, {"az", &f.az}, {"drho", &f.drho}};
-  for (const auto& [name, v] : fluid) c.reals[std::string("fluid_") + name] = *v;
+  for (const auto& [name, v] : fluid_fields(f)) c.reals[std::string("fluid_") + name] = *v;
   c.integers["fluid_id"] = widened(f.id);
   const SolidParticles& p = s.solids;
-  const std::pair<const char*, const std::vector<double>*> solid[] = {
-      {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
-      {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
-      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}, {"depth", &p.depth},
-      {"gx", &p.gx}, {"gy", &p.gy}, {"gz", &p.gz}};
-  for (const auto& [name, v] : solid) c.reals[std::string("solid_") + name] = *v;
+  for (const auto& [name, v] : solid_fields(p)) c.reals[std::string("solid_") + name] = *v;
   c.integers["solid_kind"] = widened(p.kind);
   c.integers["solid_body"] = widened(p.body);
   c.integers["solid_source"] = widened(p.source);
@@ -94,22 +109,14 @@ void Simulation::restore(const Checkpoint& c) {
   s.steps = counters[0], s.capped_accelerations = counters[1];
   FluidParticles& f = s.fluid;
   const std::size_t n = f.size();
-  const std::pair<const char*, std::vector<double>*> fluid[] = {
-      {"x", &f.x},   {"y", &f.y},   {"z", &f.z},   {"vx", &f.vx}, {"vy", &f.vy}, {"vz", &f.vz},
-      {"rho", &f.rho}, {"ax", &f.ax}, {"ay", &f.ay}, {"az", &f.az}, {"drho", &f.drho}};
-  for (const auto& [name, v] : fluid) *v = c.real(std::string("fluid_") + name, n);
-  if (n == 0)
-    for (const auto& [name, v] : fluid) v->clear();
+  for (const auto& [name, v] : fluid_fields(f)) *v = c.real(std::string("fluid_") + name, n);
+  if (n == 0)  // (a size of 0 reads as "any" above)
+    for (const auto& [name, v] : fluid_fields(f)) v->clear();
   narrowed(c.integer("fluid_id", n), f.id);
   SolidParticles& p = s.solids;
   const std::size_t m = p.size();
-  const std::pair<const char*, std::vector<double>*> solid[] = {
-      {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx}, {"vy", &p.vy},
-      {"vz", &p.vz}, {"ax", &p.ax}, {"ay", &p.ay}, {"az", &p.az}, {"nx", &p.nx},
-      {"ny", &p.ny}, {"nz", &p.nz}, {"volume", &p.volume}, {"p", &p.p}, {"depth", &p.depth},
-      {"gx", &p.gx}, {"gy", &p.gy}, {"gz", &p.gz}};
   if (m > 0) {
-    for (const auto& [name, v] : solid) *v = c.real(std::string("solid_") + name, m);
+    for (const auto& [name, v] : solid_fields(p)) *v = c.real(std::string("solid_") + name, m);
     narrowed(c.integer("solid_kind", m), p.kind);
     narrowed(c.integer("solid_body", m), p.body);
     narrowed(c.integer("solid_source", m), p.source);

@@ -35,6 +35,13 @@ struct WallDistance {
 // consistent. 2D: boxes give their x-z rectangle, meshes their cross-section at y = 0.
 WallGeometry build_wall_geometry(const Scene& scene, FrontierKind kind);
 
+// Every frontier of the scene, of both kinds, as one list (semi-analytic faces first): what bodies
+// may touch or overlap.
+WallGeometry build_all_wall_geometry(const Scene& scene);
+
+// The faces of a and b together (a's first).
+WallGeometry joined(WallGeometry a, const WallGeometry& b);
+
 // Brute-force nearest face (set-up time only; the hot paths use their own indexes). The
 // distance is to the closest point of the face, signed by the side of the face's plane; where
 // faces tie (beside an edge or a corner) the face the point faces most squarely wins. Without

@@ -57,6 +57,7 @@ struct Model {
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
+  WallGeometry all_walls;                   // every frontier's faces (bodies' overlaps, contacts)
   BodySetup bodies;                         // rigid bodies and their body particles (may be none)
   double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
   bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
