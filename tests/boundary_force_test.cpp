@@ -136,6 +136,58 @@ TEST(BoundaryForce, ABodySetDownAtRestFeelsNoImpact) {
   EXPECT_EQ(loads[0].force, Vec3::Zero());
 }
 
+// The normal reaction (header): a body in reach of a face, pressed into it by the other loads, is
+// held by the opposite of their normal part; loads that pull it away meet no reaction.
+TEST(BoundaryForce, NormalReactionCancelsOnlyWhatPressesABodyIntoAFace) {
+  const double mass = 0.3, g = 9.81;
+  const BodySetup setup = plate(mass, 4, 0.004, 0.002);
+  BoundaryForceContacts contacts(setup, floor_at_zero(), 0.01, 0.004, 3);
+  std::vector<BodyLoad> loads;
+  const std::vector<BodyLoad> weight{{Vec3(0.2, 0.0, -mass * g), Vec3::Zero()}},
+      lift{{Vec3(0.0, 0.0, 1.0), Vec3::Zero()}};
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &weight);
+  EXPECT_NEAR(loads[0].force.z(), mass * g, 1e-12);
+  EXPECT_EQ(loads[0].force.x(), 0.0);  // frictionless: the sideways push is the body's
+  EXPECT_NEAR(loads[0].moment.norm(), 0.0, 1e-12);  // under the centre of a flat body
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &lift);
+  EXPECT_EQ(loads[0].force, Vec3::Zero());
+}
+
+// Amontons friction with the reaction: mu |N| against the sliding, but never more than what stops
+// the sliding within the step; acting below the centre, it would tip the body, which the
+// reaction's shift within the patch prevents (the total moment has no part about the face's axes).
+TEST(BoundaryForce, FrictionOpposesSlidingNeverReversesItAndDoesNotTipTheBody) {
+  const double mass = 0.3, g = 9.81, mu = 0.4;
+  const BodySetup setup = plate(mass, 4, 0.004, 0.002, /*extra_z=*/0.005);
+  BoundaryForceContacts contacts(setup, floor_at_zero(), 0.01, 0.004, 3, {}, mu);
+  std::vector<BodyLoad> loads;
+  const std::vector<BodyLoad> weight{{Vec3(0.0, 0.0, -mass * g), Vec3::Zero()}};
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3(0.5, 0, 0))}, loads, 1e-4, &weight);
+  EXPECT_NEAR(loads[0].force.x(), -mu * mass * g, 1e-12);
+  EXPECT_NEAR(loads[0].force.z(), mass * g, 1e-12);
+  EXPECT_NEAR(loads[0].moment.norm(), 0.0, 1e-12);
+  const double slow = 1e-5, dt = 1e-4;  // mu g dt = 4e-4 m/s would overshoot 1e-5 m/s
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3(slow, 0, 0))}, loads, dt, &weight);
+  EXPECT_NEAR(loads[0].force.x(), -mass * slow / dt, 1e-12);
+}
+
+// Beyond what the patch can hold the body tips: a moment larger than N times the patch's spread
+// is cancelled only up to that.
+TEST(BoundaryForce, AReactionHoldsATiltingMomentOnlyWithinItsPatch) {
+  const double mass = 0.3, g = 9.81;
+  const BodySetup setup = plate(mass, 4, 0.004, 0.002);
+  BoundaryForceContacts contacts(setup, floor_at_zero(), 0.01, 0.004, 3);
+  std::vector<BodyLoad> loads;
+  const double spread = std::sqrt(2.0) * 0.006;  // the corner particles from the centre
+  const double held = mass * g * spread;
+  const std::vector<BodyLoad> small{{Vec3(0, 0, -mass * g), Vec3(0, 0.5 * held, 0)}},
+      large{{Vec3(0, 0, -mass * g), Vec3(0, 3.0 * held, 0)}};
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &small);
+  EXPECT_NEAR(loads[0].moment.y(), -0.5 * held, 1e-12);
+  contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &large);
+  EXPECT_NEAR(loads[0].moment.y(), -held, 1e-12);
+}
+
 // eq. (15): two plates face to face, closing at 2 m/s: equal and opposite forces, of the pair of
 // the bodies' reduced mass at the smallest distance.
 TEST(BoundaryForce, BodyPairForcesAreEqualOppositeAndNormalisedToTheReducedMass) {

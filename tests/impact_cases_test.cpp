@@ -7,6 +7,7 @@
 #include <map>
 
 #include "case_runner.hpp"
+#include "flotsam/run/body_metrics.hpp"
 #include "flotsam/run/series.hpp"
 
 namespace flotsam::testing_cases {
@@ -83,6 +84,38 @@ TEST(ImpactCases, OffCentreCubesSpinAndKeepMomentumAndEnergyWithBothModels) {
     const std::vector<std::string> c = csv_cells(last_left);
     ASSERT_GE(c.size(), 15u);
     EXPECT_GT(std::abs(std::stod(c[13])), 1.0) << model << ": w_y of the left cube";
+  }
+}
+
+// Resting and sliding under gravity: a cube set down on the floor must stay on it (within half a
+// body-particle spacing, 1.25 mm), and one sliding at 0.5 m/s with friction 0.3 must stop after
+// v^2 / (2 mu g) = 42.5 mm (Amontons; within 5%: Bullet's friction is solved per contact point
+// and iteration) with either model.
+TEST(ImpactCases, ACubeRestsOnTheFloorAndSlidesToAStopUnderFrictionWithBothModels) {
+  const std::string scene = (kSource / "cases" / "impact-body-wall" / "scene.yaml").string();
+  const std::string on_floor =
+      " --quiet --set gravity=[0,0,-9.81] --set bodies.0.position=[-0.05,0,0.025]"
+      " --set impact.friction=0.3 --set impact.restitution=0 --set time.end=0.3"
+      " --set output.bodies_every=0.005";
+  for (const std::string model : {"boundary-force", "bullet"}) {
+    const fs::path rest = fresh_dir("impact-rest-" + model);
+    std::string err;
+    ASSERT_EQ(run_flotsam("run " + scene + " -o " + rest.string() + on_floor +
+                              " --set bodies.0.velocity=[0,0,0] --set impact.model=" + model,
+                          &err),
+              0)
+        << err;
+    for (const auto& [t, z] : read_body_column(rest / "bodies.csv", "cube", "z"))
+      EXPECT_NEAR(z, 0.025, 0.00125) << model << " at t = " << t;
+    const fs::path slide = fresh_dir("impact-slide-" + model);
+    ASSERT_EQ(run_flotsam("run " + scene + " -o " + slide.string() + on_floor +
+                              " --set bodies.0.velocity=[0.5,0,0] --set impact.model=" + model,
+                          &err),
+              0)
+        << err;
+    const auto x = read_body_column(slide / "bodies.csv", "cube", "x");
+    ASSERT_FALSE(x.empty());
+    EXPECT_NEAR(x.back().second + 0.05, 0.5 * 0.5 / (2 * 0.3 * 9.81), 0.05 * 0.0425) << model;
   }
 }
 

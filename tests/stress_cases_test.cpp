@@ -106,13 +106,16 @@ TEST(StressCases, RestingStackHoldsWithBulletAndStopsWithTheElasticModel) {
                     "impact.model: bullet");
 }
 
+// With either model: Bullet's contacts, or the paper's force with the normal reaction that
+// holds what the flow presses into the walls.
 TEST(StressCases, BodyPressedIntoACornerStaysThere) {
-  const Outcome o = run_stress("body-on-wall", {"time.end=0.6"});
-  expect_stable(o);
-  EXPECT_GE(o.tracks[0].x.back().x(), 0.575);
-  EXPECT_NEAR(o.tracks[0].x.back().z(), 0.02, 0.002);
-  expect_clean_stop(run_stress("body-on-wall", {"impact.model=boundary-force"}),
-                    "impact.model: bullet");
+  for (const char* model : {"bullet", "boundary-force"}) {
+    const Outcome o =
+        run_stress("body-on-wall", {"time.end=0.6", std::string("impact.model=") + model});
+    expect_stable(o);
+    EXPECT_GE(o.tracks[0].x.back().x(), 0.575) << model;
+    EXPECT_NEAR(o.tracks[0].x.back().z(), 0.02, 0.002) << model;
+  }
 }
 
 }  // namespace

@@ -86,8 +86,10 @@ std::vector<ContactFace> contact_faces(const WallGeometry& walls) {
 
 BoundaryForceContacts::BoundaryForceContacts(const BodySetup& setup, const WallGeometry& walls,
                                              double h, double dx_s, int dim,
-                                             std::vector<std::string> frontier_names)
-    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), dim_(dim),
+                                             std::vector<std::string> frontier_names,
+                                             double friction, double gravity)
+    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), friction_(friction),
+      unpumped_energy_per_kg_(0.5 * gravity * dx_s), dim_(dim),
       frontier_names_(std::move(frontier_names)) {
   const BodyParticleModel& pm = setup.particles;
   for (const BodyModel& b : setup.bodies) {
@@ -166,16 +168,22 @@ void BoundaryForceContacts::place(int body, const BodyKinematics& kin) {
   }
 }
 
-// A quarter of the approach energy: an elastic impact returns its work to within a few percent
-// (2-10 % at the dry cases' resolutions, falling with dx_s), a pumping contact grows without bound.
-constexpr double kPumpedEnergy = 0.25;
+// Once the contact has given back twice what the approach took: a dry elastic impact returns its
+// work to within a few percent (2-10 % at the dry cases' resolutions, falling with dx_s), one in
+// a flow at a coarse resolution (a cube smaller than 2h, dam break at dx = 0.025 m) to within
+// 25 %, while a pumping contact grows without bound.
+// Below the energy of a fall through half a body-particle spacing nothing is a pump: a body set
+// down deep in the 2h band, which then creeps towards the face at mm/s, is pushed back out with
+// a few times 1/2 m u^2 (the potential of the held force from where it was set down), harmless.
+constexpr double kPumpedEnergy = 1.0;
 
 void BoundaryForceContacts::account(Work& w, double power, double held, double mass,
                                     const std::string& pair) {
   w.done += 0.5 * (w.last_power + power) * dt_;
   w.last_power = power;
   const double approach_energy = 0.5 * mass * held * held;
-  if (held > 0.0 && w.done > kPumpedEnergy * approach_energy) {
+  const double allowed = kPumpedEnergy * std::max(approach_energy, mass * unpumped_energy_per_kg_);
+  if (held > 0.0 && w.done > allowed) {
     std::ostringstream m;
     m << "the boundary-force contact " << pair << " gave back " << w.done
       << " J more than it took (approach energy " << approach_energy << " J, held impact velocity "
@@ -187,14 +195,16 @@ void BoundaryForceContacts::account(Work& w, double power, double held, double m
 }
 
 void BoundaryForceContacts::evaluate(const std::vector<BodyKinematics>& kin,
-                                     std::vector<BodyLoad>& loads, double dt) {
+                                     std::vector<BodyLoad>& loads, double dt,
+                                     const std::vector<BodyLoad>* pressing) {
   dt_ = dt;
   const int nb = static_cast<int>(surfaces_.size());
   loads.assign(nb, BodyLoad{});
   pairs_in_reach_ = 0;
   for (std::vector<Particle>& p : now_) p.clear();
   for (int b = 0; b < nb; ++b)
-    if (surfaces_[b].mass > 0.0) body_and_faces(b, kin[b], loads[b]);
+    if (surfaces_[b].mass > 0.0)
+      body_and_faces(b, kin[b], pressing ? (*pressing)[b] : BodyLoad{}, loads[b]);
   for (int a = 0; a < nb; ++a)
     for (int b = a + 1; b < nb; ++b)
       if (surfaces_[a].mass > 0.0 || surfaces_[b].mass > 0.0)
@@ -204,7 +214,8 @@ void BoundaryForceContacts::evaluate(const std::vector<BodyKinematics>& kin,
 // eq. (18): the frontier is a body of infinite mass (m_j m_k/(m_j + m_k) -> m_j), no (1 -
 // r_par/dx_s) factor; only particles in front of the face, 0 < r_per <= 2h, whose foot falls on
 // the face; the whole divided by the number of faces one particle of the body sees at once.
-void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, BodyLoad& load) {
+void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
+                                           const BodyLoad& pressing, BodyLoad& load) {
   const Surface& s = surfaces_[body];
   const Box box = world_box(body, kin);
   const double reach = 2.0 * h_;
@@ -212,6 +223,8 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
     int face;
     double r_min = std::numeric_limits<double>::infinity(), weights = 0.0, approach = 0.0;
     Vec3 sum_force = Vec3::Zero(), sum_moment = Vec3::Zero();  // of weight-times-normal, unscaled
+    Vec3 sum_position = Vec3::Zero();  // of the particles in reach (the patch's centre)
+    int count = 0;
   };
   std::vector<InReach> touched;
   std::vector<int> faces_seen;  // per particle, when some face is in reach
@@ -238,6 +251,8 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
       in.approach = std::max(in.approach, -now[j].u.dot(face.normal));
       in.sum_force += w * face.normal;
       in.sum_moment += (now[j].x - kin.centre).cross(w * face.normal);
+      in.sum_position += now[j].x;
+      ++in.count;
     }
     if (in.weights == 0.0) {
       held = 0.0;
@@ -250,8 +265,18 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
   }
   if (touched.empty()) return;
   const int seen_most = *std::max_element(faces_seen.begin(), faces_seen.end());
+  BodyLoad others = pressing;  // with the reactions so far (a corner: one per face)
   for (const InReach& in : touched) {
     ++pairs_in_reach_;
+    const ContactFace& face = faces_[in.face];
+    Patch patch{in.sum_position / in.count, 0.0};
+    for (const Particle& p : now_[body]) {
+      const double r = (p.x - face.point).dot(face.normal);
+      if (!(r > 0.0 && r <= reach) || !face.covers(p.x)) continue;
+      const Vec3 d = p.x - patch.centre;
+      patch.radius = std::max(patch.radius, (d - d.dot(face.normal) * face.normal).norm());
+    }
+    add_normal_reaction(s.mass, kin, face.normal, patch, others, load);
     const double u = in.approach;
     if (u <= 0.0) continue;  // never approached (a body set down at rest): no impact
     // eq. (17) for a frontier: the pair of the body's whole mass at the smallest distance.
@@ -268,6 +293,39 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin, 
     account(face_work_[body * nf + in.face], force.dot(kin.velocity) + moment.dot(kin.angular_velocity),
             u, s.mass, "of body '" + body_names_[body] + "' with " + wall);
   }
+}
+
+// The normal reaction of a face in reach (header): N = -(loads . n) where the loads press the body
+// in, with Amontons friction mu N against the sliding of the point of contact, at most what stops
+// that sliding within the step (m |u_t| / dt). A face holds a body flat as long as the pressure
+// under it can shift within the patch: the reaction acts at the point of the patch where it
+// cancels the tilting moment of the other loads and of the friction, and only at the patch's edge
+// when that is not enough (the body then tips about it).
+void BoundaryForceContacts::add_normal_reaction(double mass, const BodyKinematics& kin,
+                                                const Vec3& normal, const Patch& patch,
+                                                BodyLoad& others, BodyLoad& load) const {
+  const double pressed = -others.force.dot(normal);
+  if (pressed <= 0.0) return;
+  const Vec3 arm = patch.centre - kin.centre;
+  const Vec3 u = kin.velocity + kin.angular_velocity.cross(arm);
+  const Vec3 sliding = u - u.dot(normal) * normal;
+  const double speed = sliding.norm();
+  Vec3 friction = Vec3::Zero();
+  if (friction_ > 0.0 && speed > 0.0 && dt_ > 0.0)
+    friction = -std::min(friction_ * pressed, mass * speed / dt_) / speed * sliding;
+  // The tilting moment (about axes in the face) that the reaction's shift d must cancel:
+  // (arm + d) x N n + arm x F + M = 0 in the face's plane; with d in the plane,
+  // d = n x (d x n) = -n x tilt / N.
+  Vec3 tilt = others.moment + arm.cross(friction) + arm.cross(pressed * normal);
+  tilt -= tilt.dot(normal) * normal;
+  Vec3 shift = -normal.cross(tilt) / pressed;
+  if (shift.norm() > patch.radius) shift *= patch.radius / shift.norm();
+  const Vec3 reaction = pressed * normal + friction;
+  const Vec3 moment = arm.cross(friction) + (arm + shift).cross(pressed * normal);
+  others.force += reaction;
+  others.moment += moment;
+  load.force += reaction;
+  load.moment += moment;
 }
 
 // eq. (15), (17): surface particles j of body a and k of body b with r_par <= dx_s; the force on

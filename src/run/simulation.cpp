@@ -182,7 +182,8 @@ void Simulation::build_bodies() {
     std::vector<std::string> frontier_names;
     for (const FrontierSpec& f : scene.frontiers) frontier_names.push_back(f.name);
     auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(),
-                                                         k.dim, frontier_names);
+                                                         k.dim, frontier_names,
+                                                         scene.impact.friction, k.g.norm());
     if (model->any_pair()) state_.contacts = std::move(model);
   }
   state_.body_loads.assign(setup.bodies.size(), BodyLoad{});
@@ -285,9 +286,18 @@ void Simulation::prepare_frame() {
 }
 
 // The paper's impact forces at t; a contact that pumps energy stops the run, said with when.
+// The fluid's loads and gravity are what a face's normal reaction may cancel.
 void Simulation::evaluate_contacts() {
+  const std::vector<BodyModel>& bodies = model_.bodies.bodies;
+  std::vector<BodyLoad> pressing(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    pressing[i].force = bodies[i].linear_free.cwiseProduct(state_.body_loads[i].force +
+                                                           bodies[i].mass * model_.k.g);
+    pressing[i].moment = bodies[i].angular_free.cwiseProduct(state_.body_loads[i].moment);
+  }
   try {
-    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads, state_.dt_now);
+    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads, state_.dt_now,
+                              &pressing);
   } catch (const UnstableRun& e) {
     std::ostringstream m;
     m << e.what() << " (at t = " << state_.t << " s, step " << state_.steps << ")";

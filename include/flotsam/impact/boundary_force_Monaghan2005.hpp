@@ -14,13 +14,23 @@
 // Frontier "faces" are planar polygons: the triangles of one frontier that share a plane are one
 // face, so that a particle above the diagonal of a box's wall is counted once.
 //
-// Where it fails, and how that is caught: the force is conservative only while u_perp stays fixed.
-// A body pressed into a contact by other forces (the flow, gravity on a resting stack) keeps
-// approaching, so u_perp keeps growing and the rebound returns more than the approach took: the
-// contact pumps energy into the body until it is thrown off. The work of each contact is
-// therefore integrated over the contact; once it exceeds a quarter of the approach energy
-// (1/2 mu u_perp^2) the run stops (UnstableRun) naming the pair, instead of ejecting the body
-// silently. Resting and pressed contacts need impact.model: bullet.
+// Resting and pressed contacts with frontiers (SPHERA's normal reaction, METHOD_NOTES.md 2.2,
+// added there after 2015): a body pressed into a face by the other loads (gravity, the flow)
+// keeps approaching, so u_perp would keep growing and the rebound would give back more than the
+// approach took. While a body is within 2h of a face, the component of the other loads that
+// presses it into the face is therefore cancelled by a normal reaction, applied at the mean
+// position of the particles in reach, shifted within them to hold the body flat (as the pressure
+// under a resting box shifts), with Amontons
+// friction mu |N| against the sliding there (impact.friction, capped so that it stops, never
+// reverses, the sliding within a step). The impact itself stays the paper's elastic force; a body
+// set down at rest on a floor stays there, a body pressed against an obstacle by the flow stays
+// against it. The price: the normal load no longer acts in the 2h band, so a body that comes to
+// rest does so anywhere between touching and 2h from the face.
+//
+// Where it still fails, and how that is caught: two bodies pressed together (a resting stack)
+// have no such reaction. The work of each contact is integrated over the contact; once it exceeds
+// the approach energy (1/2 mu u_perp^2, and at least that of a fall through dx_s/2), the run stops
+// (UnstableRun) naming the pair, instead of ejecting the bodies silently. Stacks need impact.model: bullet.
 //
 // Cost: a body pair or a body-face pair is searched only when their bounding boxes come within 2h
 // (the set-up bounds of a body carried by its pose); a scene where nothing comes near pays a few
@@ -58,18 +68,22 @@ class BoundaryForceContacts {
  public:
   // frontier_names: the scene's, indexed like WallFace::frontier (for messages).
   BoundaryForceContacts(const BodySetup& setup, const WallGeometry& walls, double h, double dx_s,
-                        int dim, std::vector<std::string> frontier_names = {});
+                        int dim, std::vector<std::string> frontier_names = {},
+                        double friction = 0.0, double gravity = 0.0);
 
   // Whether anything may ever touch: two bodies, or a body and a frontier face.
   bool any_pair() const { return any_pair_; }
 
   // The contact force and moment (about its centre of mass) on every body at the kinematics
   // `kin` (at time t), into `loads` (overwritten, one per body); updates the held velocities and
-  // the work of each contact over the `dt` since the last evaluation (0 at the first). Kinematic
-  // bodies count as infinitely heavy; their own loads are reported but never applied. Throws
-  // UnstableRun when a contact has pumped energy into its bodies (see above).
+  // the work of each contact over the `dt` since the last evaluation (0 at the first).
+  // `pressing`, when given, holds every other load on each body (the fluid's and gravity's, the
+  // moment about the centre of mass): the part of it pressing a body into a face in reach is
+  // cancelled by the normal reaction (above).
+  // Kinematic bodies count as infinitely heavy; their own loads are reported but never applied.
+  // Throws UnstableRun when a contact has pumped energy into its bodies (see above).
   void evaluate(const std::vector<BodyKinematics>& kin, std::vector<BodyLoad>& loads,
-                double dt = 0.0);
+                double dt = 0.0, const std::vector<BodyLoad>* pressing = nullptr);
 
   // How many body-face and body-body pairs were within reach at the last evaluate (for tests and
   // the run log).
@@ -105,13 +119,21 @@ class BoundaryForceContacts {
     double done = 0.0, last_power = 0.0;
   };
   void account(Work& w, double power, double held, double mass, const std::string& pair);
-  void body_and_faces(int body, const BodyKinematics& kin, BodyLoad& load);
+  void body_and_faces(int body, const BodyKinematics& kin, const BodyLoad& pressing,
+                      BodyLoad& load);
+  struct Patch {  // the particles of a body in reach of a face: their mean, their spread in it
+    Vec3 centre;
+    double radius;
+  };
+  void add_normal_reaction(double mass, const BodyKinematics& kin, const Vec3& normal,
+                           const Patch& patch, BodyLoad& others, BodyLoad& load) const;
   void body_and_body(int a, int b, const std::vector<BodyKinematics>& kin, BodyLoad& load_a,
                      BodyLoad& load_b);
 
   std::vector<Surface> surfaces_;
   std::vector<ContactFace> faces_;
-  double h_, dx_s_;
+  double h_, dx_s_, friction_;
+  double unpumped_energy_per_kg_;  // |g| dx_s / 2: less energy than that is never a pump
   int dim_;
   bool any_pair_ = false;
   int pairs_in_reach_ = 0;
