@@ -26,6 +26,16 @@ def box(lx, ly, lz):
     return v, f
 
 
+def box_at(lo, hi, open_top=False):
+    """A box from corner lo to corner hi in world coordinates; open_top drops its lid (z = hi)."""
+    v, f = box(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2])
+    c = [(a + b) / 2 for a, b in zip(lo, hi)]
+    v = [(x + c[0], y + c[1], z + c[2]) for x, y, z in v]
+    if open_top:
+        f = [t for t in f if not all(v[i][2] == hi[2] for i in t)]
+    return v, f
+
+
 def prism(outline, thickness=0.1):
     """Extrudes a counter-clockwise (x, z) polygon along y; the polygon's centroid goes to x = z = 0."""
     n = len(outline)
@@ -79,3 +89,18 @@ if __name__ == "__main__":
     write_obj("plate-0.12x0.006-prism.obj",
               "A plate 0.12 m long and 0.006 m thick (x, z), extruded along y, centred (stress: thin-plate).",
               v, f)
+    # The paper's 3D dam break with a floating cube (Sec. III.B; cases/dam-break-floating-cube):
+    # the channel, the water behind the gate, the two obstacles, the gate and the cube.
+    write_obj("channel-3.5x0.5x0.5-open.obj",
+              "The dam-break channel, 3.5 x 0.5 x 0.5 m with a corner at the origin, open at the top "
+              "(z = 0.5).", *box_at((0, 0, 0), (3.5, 0.5, 0.5), open_top=True))
+    write_obj("reservoir-0.5x0.5x0.35.obj",
+              "The water held behind the gate at the start, 0.5 x 0.5 x 0.35 m from the origin.",
+              *box_at((0, 0, 0), (0.5, 0.5, 0.35)))
+    write_obj("obstacle-0.15x0.15x0.75.obj",
+              "An obstacle of the dam-break channel, 0.15 x 0.15 x 0.75 m, centred at the origin.",
+              *box(0.15, 0.15, 0.75))
+    write_obj("gate-0.0376x0.5x0.4.obj", "The dam-break gate, 0.0376 x 0.5 x 0.4 m, centred.",
+              *box(0.0376, 0.5, 0.4))
+    write_obj("cube-0.054.obj", "The floating cube of the dam break, 0.054 m, centred.",
+              *box(0.054, 0.054, 0.054))

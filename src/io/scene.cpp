@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -209,9 +210,45 @@ WatchdogSpec read_watchdog(const Field& f) {
   return spec;
 }
 
-ValidationSpec read_validation(const Field& f, const Context& ctx) {
+int read_axis(const Field& f) {
+  return f.word<int>({{"x", 0}, {"y", 1}, {"z", 2}});
+}
+
+BodyEventSpec read_body_event(const Field& f, const std::vector<FrontierSpec>& frontiers) {
+  f.expect_map({"name", "when", "axis", "distance", "value", "frontier"});
+  BodyEventSpec e;
+  e.where = f.where();
+  if (!f["name"].exists()) f.fail("a validation event needs a name, e.g. starts-moving");
+  e.name = f["name"].text();
+  if (!f["when"].exists()) f.fail("validation event '" + e.name + "' needs 'when': moves, reaches, crosses or turns-back");
+  e.when = f["when"].word<BodyEventKind>({{"moves", BodyEventKind::Moves},
+                                          {"reaches", BodyEventKind::Reaches},
+                                          {"crosses", BodyEventKind::Crosses},
+                                          {"turns-back", BodyEventKind::TurnsBack}});
+  if (f["axis"].exists()) e.axis = read_axis(f["axis"]);
+  const bool needs_axis = e.when == BodyEventKind::Crosses || e.when == BodyEventKind::TurnsBack;
+  if (needs_axis && e.axis < 0) f.fail("validation event '" + e.name + "' needs an axis (x, y or z)");
+  if (e.when == BodyEventKind::Crosses) {
+    if (!f["value"].exists()) f.fail("validation event '" + e.name + "' needs the 'value' it crosses");
+    e.value = f["value"].number();
+  } else {
+    if (!f["distance"].exists()) f.fail("validation event '" + e.name + "' needs a 'distance' [m]");
+    e.distance = f["distance"].positive();
+  }
+  if (e.when == BodyEventKind::Reaches) {
+    if (!f["frontier"].exists()) f.fail("validation event '" + e.name + "' needs the 'frontier' it reaches");
+    e.frontier = f["frontier"].text();
+    const bool known = std::any_of(frontiers.begin(), frontiers.end(),
+                                   [&](const FrontierSpec& s) { return s.name == e.frontier; });
+    if (!known) f["frontier"].fail("no frontier is named '" + e.frontier + "'");
+  }
+  return e;
+}
+
+ValidationSpec read_validation(const Field& f, const Context& ctx,
+                               const std::vector<FrontierSpec>& frontiers) {
   f.expect_map({"dx", "reference", "metric", "window", "length_scale", "body", "column",
-                "time_scale", "value_scale", "probe"});
+                "time_scale", "value_scale", "probe", "events", "impact_models"});
   ValidationSpec spec;
   if (f["dx"].items().empty())
     f["dx"].fail("validation.dx is required: the list of resolutions to run, e.g. [0.02, 0.01]");
@@ -226,6 +263,10 @@ ValidationSpec read_validation(const Field& f, const Context& ctx) {
   spec.time_scale = f["time_scale"].positive_or(spec.time_scale);
   if (f["value_scale"].exists()) spec.value_scale = f["value_scale"].number();
   if (f["probe"].exists()) spec.probe = f["probe"].text();
+  for (const Field& e : f["events"].items()) spec.events.push_back(read_body_event(e, frontiers));
+  for (const Field& m : f["impact_models"].items())
+    spec.impact_models.push_back(m.word<std::string>(
+        {{"none", "none"}, {"boundary-force", "boundary-force"}, {"bullet", "bullet"}}));
   return spec;
 }
 
@@ -266,7 +307,7 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);
   scene.watchdog = read_watchdog(root["watchdog"]);
-  if (root["validation"].exists()) scene.validation = read_validation(root["validation"], ctx);
+  if (root["validation"].exists()) scene.validation = read_validation(root["validation"], ctx, scene.frontiers);
   return scene;
 }
 

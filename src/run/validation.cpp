@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "flotsam/io/fields_reader.hpp"
+#include "flotsam/run/body_events.hpp"
 #include "flotsam/run/body_metrics.hpp"
 #include "flotsam/run/plots.hpp"
 #include "flotsam/run/series.hpp"
@@ -85,10 +86,11 @@ std::vector<MetricValue> evaluate_metric(const Scene& scene, const std::filesyst
   if (v.metric == "body-series") return body_series_metric(scene, dir);
   if (v.metric == "floating-equilibrium") return floating_equilibrium_metric(scene, dir);
   if (v.metric == "body-peak-loads") return body_peak_loads_metric(scene, dir);
+  if (v.metric == "body-events") return body_events_metric(scene, dir);
   throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.metric"},
                    "unknown metric '" + v.metric +
                        "'; flotsam knows hydrostatic-pressure, front-position, body-series, "
-                       "floating-equilibrium and body-peak-loads");
+                       "floating-equilibrium, body-peak-loads and body-events");
 }
 
 bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
@@ -108,6 +110,7 @@ bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
                        {"experiment", experiment, "points pt 7 ps 1.2"}});
   }
   if (v.metric == "body-series") return plot_body_series(scene, dir);
+  if (v.metric == "body-events") return plot_body_events(scene, dir);
   if (v.metric == "hydrostatic-pressure") {
     const LoadedFrame first = load_frame(dir / "fields.h5", 0), last = load_frame(dir / "fields.h5", -1);
     double height = -1e300;
@@ -138,50 +141,59 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
   csv << "case,dx,n_particles,steps,wall_s,metric,error\n";
   csv.precision(9);
   std::map<std::string, Series> error_vs_time;
-  std::vector<std::array<double, 3>> previous_front;  // of the previous resolution
   int code = 0;
-  for (std::size_t level = 0; level < levels; ++level) {
-    std::vector<Override> overrides = options.overrides;
-    std::ostringstream dx;
-    dx.precision(9);
-    dx << v.dx[level];
-    overrides.push_back({"resolution.dx", dx.str()});
-    const Scene scene = load_scene(scene_file, overrides);
-    RunOptions run = options.run;
-    run.out_dir = options.run.out_dir / ("dx-" + dx.str());
-    std::cerr << "validate " << base.name << ": dx = " << dx.str() << " -> " << run.out_dir.string()
-              << std::endl;
-    const RunResult r = run_scene(scene, run);
-    if (r.exit_code != 0) {
-      code = r.exit_code;
-      csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
-          << "," << r.summary.wall_s << ",unstable,nan\n";
-      continue;
-    }
-    for (const MetricValue& m : evaluate_metric(scene, run.out_dir)) {
-      csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
-          << "," << r.summary.wall_s << "," << m.metric << "," << m.error << "\n";
-      csv.flush();
-      error_vs_time[m.metric].emplace_back(r.summary.wall_s, m.error);
-      std::cerr << "  " << m.metric << " = " << m.error << " (wall " << r.summary.wall_s << " s)"
+  const std::vector<std::string> models =
+      v.impact_models.empty() ? std::vector<std::string>{""} : v.impact_models;
+  for (const std::string& model : models) {
+    std::vector<std::array<double, 3>> previous_front;  // of the previous resolution
+    // With several impact models each has its rows (case "<name>/<model>") and its own curves.
+    const std::string label = model.empty() ? base.name : base.name + "/" + model;
+    const std::string suffix = model.empty() ? "" : " (" + model + ")";
+    for (std::size_t level = 0; level < levels; ++level) {
+      std::vector<Override> overrides = options.overrides;
+      std::ostringstream dx;
+      dx.precision(9);
+      dx << v.dx[level];
+      overrides.push_back({"resolution.dx", dx.str()});
+      if (!model.empty()) overrides.push_back({"impact.model", model});
+      const Scene scene = load_scene(scene_file, overrides);
+      RunOptions run = options.run;
+      run.out_dir = options.run.out_dir / ("dx-" + dx.str() + (model.empty() ? "" : "-" + model));
+      std::cerr << "validate " << label << ": dx = " << dx.str() << " -> " << run.out_dir.string()
                 << std::endl;
-    }
-    // The front's own convergence: its rms change from the previous, coarser resolution. Against
-    // the experiment the error stops falling once it is the model's (inviscid, free slip); this
-    // row shows whether the discretisation error still falls.
-    if (v.metric == "front-position") {
-      const auto front = front_at_reference_times(scene, run.out_dir);
-      if (!previous_front.empty() && previous_front.size() == front.size()) {
-        double sum = 0.0;
-        for (std::size_t i = 0; i < front.size(); ++i)
-          sum += std::pow((front[i][2] - previous_front[i][2]) / front[i][2], 2);
-        const double change = std::sqrt(sum / front.size());
-        csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
-            << "," << r.summary.wall_s << ",front-change," << change << "\n";
-        error_vs_time["front-change"].emplace_back(r.summary.wall_s, change);
-        std::cerr << "  front-change = " << change << std::endl;
+      const RunResult r = run_scene(scene, run);
+      auto row = [&](const std::string& metric, double error) {
+        csv << label << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
+            << "," << r.summary.wall_s << "," << metric << "," << error << "\n";
+        csv.flush();
+      };
+      if (r.exit_code != 0) {
+        code = r.exit_code;
+        row("unstable", std::nan(""));
+        continue;
       }
-      previous_front = front;
+      for (const MetricValue& m : evaluate_metric(scene, run.out_dir)) {
+        row(m.metric, m.error);
+        if (std::isfinite(m.error)) error_vs_time[m.metric + suffix].emplace_back(r.summary.wall_s, m.error);
+        std::cerr << "  " << m.metric << " = " << m.error << " (wall " << r.summary.wall_s << " s)"
+                  << std::endl;
+      }
+      // The front's own convergence: its rms change from the previous, coarser resolution.
+      // Against the experiment the error stops falling once it is the model's (inviscid, free
+      // slip); this row shows whether the discretisation error still falls.
+      if (v.metric == "front-position") {
+        const auto front = front_at_reference_times(scene, run.out_dir);
+        if (!previous_front.empty() && previous_front.size() == front.size()) {
+          double sum = 0.0;
+          for (std::size_t i = 0; i < front.size(); ++i)
+            sum += std::pow((front[i][2] - previous_front[i][2]) / front[i][2], 2);
+          const double change = std::sqrt(sum / front.size());
+          row("front-change", change);
+          error_vs_time["front-change" + suffix].emplace_back(r.summary.wall_s, change);
+          std::cerr << "  front-change = " << change << std::endl;
+        }
+        previous_front = front;
+      }
     }
   }
   std::vector<PlotSeries> series;

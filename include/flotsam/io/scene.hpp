@@ -150,6 +150,25 @@ struct WatchdogSpec {
   double min_dt_ratio = 1e-3;      // dt below this fraction of the first dt stops the run
 };
 
+// A moment in a body's motion that `validate` times (metric body-events, run/body_events.hpp),
+// looked for after the previous event of the list (the first: from the start):
+//  - moves: the centre has gone `distance` from where it was at the previous event (along `axis`
+//    only, when one is given);
+//  - reaches: a vertex of the body's mesh comes within `distance` of frontier `frontier`;
+//  - crosses: the centre's coordinate along `axis` passes `value`, either way;
+//  - turns-back: the centre's coordinate along `axis` falls `distance` below the largest it had
+//    since the previous event; the event is when it had that largest value.
+enum class BodyEventKind { Moves, Reaches, Crosses, TurnsBack };
+struct BodyEventSpec {
+  std::string name;
+  BodyEventKind when = BodyEventKind::Moves;
+  int axis = -1;  // 0, 1, 2 for x, y, z; -1: the whole displacement (moves only)
+  double distance = 0.0;
+  double value = 0.0;
+  std::string frontier;
+  SourceLocation where;
+};
+
 // What `flotsam validate` runs and how it scores each run against the case's reference.
 struct ValidationSpec {
   std::vector<double> dx;             // resolutions, coarse to fine
@@ -164,6 +183,10 @@ struct ValidationSpec {
   double time_scale = 1.0;
   double value_scale = 1.0;
   std::string probe;                  // a free-surface probe the metric reads (floating bodies)
+  std::vector<BodyEventSpec> events;  // body-events: in the order they happen
+  // Each resolution is run with each of these impact models (words of impact.model); empty: the
+  // scene's own.
+  std::vector<std::string> impact_models;
 };
 
 struct Scene {

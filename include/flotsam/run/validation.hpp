@@ -1,6 +1,8 @@
 // Validation: a case's error against its reference, and `flotsam validate CASE_DIR`, which
-// runs the case at each resolution of validation.dx and writes validation.csv
-// (case,dx,n_particles,steps,wall_s,metric,error) and error_vs_runtime.png (log-log).
+// runs the case at each resolution of validation.dx (into dx-<dx>/) and writes validation.csv
+// (case,dx,n_particles,steps,wall_s,metric,error) and error_vs_runtime.png (log-log). With
+// validation.impact_models, each resolution runs with each model (into dx-<dx>-<model>/, rows of
+// case "<name>/<model>").
 //
 // Metrics (validation.metric):
 //  - hydrostatic-pressure: at the end of the run, the rms over fluid particles deeper than 2h
@@ -12,6 +14,8 @@
 //    scene's `front` probe. `validate` adds a row front-change per resolution after the first:
 //    the rms relative change of the front from the previous (coarser) resolution, i.e. whether
 //    the discretisation error still falls once the error against the experiment is the model's.
+//  - body metrics (body-series, floating-equilibrium, body-peak-loads): run/body_metrics.hpp;
+//    body-events (event times, e.g. the dam break with a floating cube): run/body_events.hpp.
 #pragma once
 #include <filesystem>
 #include <string>

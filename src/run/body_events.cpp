@@ -1,0 +1,211 @@
+#include "flotsam/run/body_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+
+#include "flotsam/body/body_setup.hpp"
+#include "flotsam/core/errors.hpp"
+#include "flotsam/frontier/wall_geometry.hpp"
+#include "flotsam/run/impact_metrics.hpp"
+#include "flotsam/run/plots.hpp"
+#include "flotsam/run/series.hpp"
+#include "flotsam/run/validation.hpp"
+
+namespace flotsam {
+namespace {
+
+SourceLocation events_key(const Scene& scene) {
+  return SourceLocation{scene.file.string(), 0, 0, "validation.events"};
+}
+
+const BodyTrack& track_of(const std::vector<BodyTrack>& tracks, const std::string& body,
+                          const Scene& scene) {
+  for (const BodyTrack& t : tracks)
+    if (t.name == body) return t;
+  throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.body"},
+                   "bodies.csv has no rows of body '" + body + "'");
+}
+
+// event -> time from the reference's `event,time_s` rows (a header and notes allowed).
+std::map<std::string, double> reference_times(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read the reference file " + file.string());
+  std::map<std::string, double> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> c = csv_cells(line);
+    if (c.size() < 2) continue;
+    try {
+      out[c[0]] = std::stod(c[1]);
+    } catch (const std::exception&) {  // the header
+    }
+  }
+  if (out.empty()) throw InputError("the reference file " + file.string() + " times no event");
+  return out;
+}
+
+// The frontier's faces alone, for the distance of `reaches`.
+WallGeometry frontier_faces(const Scene& scene, const WallGeometry& all, const std::string& name) {
+  WallGeometry out;
+  out.dim = all.dim;
+  for (std::size_t i = 0; i < scene.frontiers.size(); ++i)
+    if (scene.frontiers[i].name == name)
+      for (const WallFace& f : all.faces)
+        if (f.frontier == static_cast<int>(i)) out.faces.push_back(f);
+  return out;
+}
+
+// The smallest distance of the body's mesh vertices (placed at row k) to `walls`.
+double gap(const BodyModel& body, const BodyTrack& track, std::size_t k, const WallGeometry& walls) {
+  const Mat3 turn = track.q[k].toRotationMatrix();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : body.mesh.vertices)
+    nearest = std::min(nearest, nearest_wall(walls, track.x[k] + turn * (v - body.centre)).distance);
+  return nearest;
+}
+
+// The row index of the event, searched from row `from` on (track.t.size(): never).
+std::size_t find_event(const BodyEventSpec& e, const BodyTrack& track, std::size_t from,
+                       const BodyModel& body, const WallGeometry* walls) {
+  const std::size_t n = track.t.size();
+  if (from >= n) return n;
+  const Vec3 origin = track.x[from];
+  auto along = [&](std::size_t k) { return track.x[k][e.axis]; };
+  switch (e.when) {
+    case BodyEventKind::Moves:
+      for (std::size_t k = from; k < n; ++k) {
+        const Vec3 d = track.x[k] - origin;
+        if ((e.axis < 0 ? d.norm() : std::abs(d[e.axis])) >= e.distance) return k;
+      }
+      return n;
+    case BodyEventKind::Reaches:
+      for (std::size_t k = from; k < n; ++k)
+        if (gap(body, track, k, *walls) <= e.distance) return k;
+      return n;
+    case BodyEventKind::Crosses: {
+      const double side = along(from) - e.value;
+      for (std::size_t k = from + 1; k < n; ++k)
+        if ((along(k) - e.value) * side <= 0.0 && along(k) != along(from)) return k;
+      return n;
+    }
+    case BodyEventKind::TurnsBack: {
+      std::size_t highest = from;
+      for (std::size_t k = from; k < n; ++k) {
+        if (along(k) > along(highest)) highest = k;
+        if (along(k) <= along(highest) - e.distance) return highest;
+      }
+      return n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesystem::path& dir) {
+  const ValidationSpec& v = *scene.validation;
+  if (v.events.empty() || v.body.empty() || !v.reference)
+    throw InputError(events_key(scene),
+                     "body-events needs validation.body, validation.reference (event,time_s) and "
+                     "validation.events");
+  const std::map<std::string, double> reference = reference_times(*v.reference);
+  const std::vector<BodyTrack> tracks = read_body_tracks(dir / "bodies.csv");
+  const BodyTrack& track = track_of(tracks, v.body, scene);
+  const WallGeometry walls = build_all_wall_geometry(scene);
+  const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
+  const auto model = std::find_if(setup.bodies.begin(), setup.bodies.end(),
+                                  [&](const BodyModel& b) { return b.name == v.body; });
+  if (model == setup.bodies.end())
+    throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.body"},
+                     "the scene has no body '" + v.body + "'");
+  std::vector<TimedEvent> out;
+  std::size_t from = 0;
+  for (const BodyEventSpec& e : v.events) {
+    TimedEvent timed{e.name, std::nullopt, std::nullopt};
+    if (const auto r = reference.find(e.name); r != reference.end()) timed.reference_s = r->second;
+    const WallGeometry target = e.when == BodyEventKind::Reaches
+                                    ? frontier_faces(scene, walls, e.frontier)
+                                    : WallGeometry{};
+    from = find_event(e, track, from, *model, &target);
+    if (from < track.t.size()) timed.run_s = track.t[from];
+    out.push_back(timed);
+  }
+  return out;
+}
+
+std::vector<MetricValue> body_events_metric(const Scene& scene, const std::filesystem::path& dir) {
+  std::vector<MetricValue> out;
+  double sum = 0.0;
+  int found = 0, missed = 0;
+  for (const TimedEvent& e : time_body_events(scene, dir)) {
+    if (!e.reference_s) continue;
+    if (!e.run_s) {
+      ++missed;
+      out.push_back({e.name + "-error-s", std::numeric_limits<double>::quiet_NaN()});
+      continue;
+    }
+    const double error = std::abs(*e.run_s - *e.reference_s);
+    out.push_back({e.name + "-error-s", error});
+    sum += error * error;
+    ++found;
+  }
+  out.push_back({"events-missed", static_cast<double>(missed)});
+  out.push_back({"events-rms-s", found ? std::sqrt(sum / found)
+                                       : std::numeric_limits<double>::quiet_NaN()});
+  const WallGeometry walls = build_all_wall_geometry(scene);
+  const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
+  const ImpactReport impacts = analyse_impacts(read_body_tracks(dir / "bodies.csv"), setup, walls,
+                                               scene.dimensions, /*dry=*/false);
+  out.push_back({"penetration-over-body-dx", impacts.largest_penetration / scene.body_dx()});
+  return out;
+}
+
+bool plot_body_events(const Scene& scene, const std::filesystem::path& dir) {
+  const ValidationSpec& v = *scene.validation;
+  const std::vector<TimedEvent> events = time_body_events(scene, dir);
+  std::ofstream csv(dir / "events.csv");
+  csv.precision(6);
+  csv << "event,reference_s,run_s,error_s\n";
+  for (const TimedEvent& e : events) {
+    csv << e.name << "," << (e.reference_s ? std::to_string(*e.reference_s) : "") << ","
+        << (e.run_s ? std::to_string(*e.run_s) : "never") << ",";
+    if (e.reference_s && e.run_s) csv << *e.run_s - *e.reference_s;
+    csv << "\n";
+  }
+  const std::vector<BodyTrack> tracks = read_body_tracks(dir / "bodies.csv");
+  const BodyTrack& track = track_of(tracks, v.body, scene);
+  Series x, y, z, marks_reference, marks_run;
+  double top = 0.0;
+  for (std::size_t k = 0; k < track.t.size(); ++k) {
+    x.emplace_back(track.t[k], track.x[k].x());
+    y.emplace_back(track.t[k], track.x[k].y());
+    z.emplace_back(track.t[k], track.x[k].z());
+    top = std::max(top, track.x[k].maxCoeff());
+  }
+  for (const TimedEvent& e : events) {
+    if (e.reference_s) marks_reference.emplace_back(*e.reference_s, 1.05 * top);
+    if (e.run_s) marks_run.emplace_back(*e.run_s, 0.95 * top);
+  }
+  bool drawn = plot_lines(dir / (v.body + "-trajectory.png"),
+                          scene.name + ": " + v.body + " centre (event times marked)", "t [s]",
+                          "position [m]",
+                          {{"x", x, "lines lw 2"},
+                           {"y", y, "lines lw 2"},
+                           {"z", z, "lines lw 2"},
+                           {"reference events", marks_reference, "impulses lw 2 dt 2"},
+                           {"flotsam events", marks_run, "impulses lw 1"}});
+  std::vector<PlotSeries> levels;
+  for (const ProbeSpec& p : scene.probes)
+    if (p.quantity == ProbeQuantity::FreeSurface)
+      levels.push_back({p.name, read_probe(dir / "probes.csv", "free-surface", p.name), "lines lw 2"});
+  if (!levels.empty())
+    drawn = plot_lines(dir / "free-surface.png", scene.name + ": free-surface levels", "t [s]",
+                       "z [m]", levels) && drawn;
+  return drawn;
+}
+
+}  // namespace flotsam
