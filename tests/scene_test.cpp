@@ -294,7 +294,7 @@ TEST(SceneErrors, EmptyOrNotAMappingOrTwoDocuments) {
   expect_error("", 0, "", {"case/scene.yaml", "the scene is empty"});
   expect_error("# only a comment\n", 0, "", {"the scene is empty"});
   expect_error("- dimensions: 3\n", 1, "", {"must be a mapping"});
-  expect_error(minimal() + "---\ndimensions: 2\n", 8, "", {"one YAML document"});
+  expect_error(minimal() + "---\ndimensions: 2\n", 7, "", {"one YAML document"});  // the ---
 }
 
 TEST(SceneErrors, MissingFile) {
@@ -340,7 +340,7 @@ TEST(SceneErrors, RequiredKeys) {
 
 TEST(SceneErrors, RangesSayTheRule) {
   expect_error(minimal({{4, "time: {end: 1.0, cfl: 1.5}"}}), 4, "time.cfl",
-               {"cfl must be in (0, 1]; the paper uses 0.1"});
+               {"cfl must be in (0, 1], not 1.5; the paper uses 0.1"});
   expect_error(minimal({{4, "time: {start: 2, end: 1}"}}), 4, "time.end", {"must be after"});
   expect_error(minimal({{3, "resolution: {dx: 0.02, h_over_dx: 3}"}}), 3, "resolution.h_over_dx",
                {"[1, 2.5]"});

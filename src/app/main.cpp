@@ -1,9 +1,11 @@
 // The flotsam command line (DESIGN.md "Contracts: Command line").
 // Exit codes: 0 done, 2 bad input (scene, mesh, option), 3 stopped by the watchdog, 1 internal.
+#include <omp.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
-#include <omp.h>
+#include <limits>
 
 #include "flotsam/core/errors.hpp"
 #include "flotsam/io/scene.hpp"
@@ -31,14 +33,13 @@ int check(const std::string& file, const std::vector<std::string>& sets) {
             << "  " << scene.dimensions << "D, dx = " << m.k.dx << " m, h = " << m.k.h
             << " m, c = " << m.k.c << " m/s\n"
             << "  fluid particles: " << sim.particle_count() << "\n"
-            << "  wall particles: "
-            << sim.state().solids.size() - m.bodies.particles.size() << "\n"
+            << "  wall particles: " << sim.state().solids.size() - m.bodies.particles.size() << "\n"
             << "  bodies: " << m.bodies.bodies.size() << " (" << m.bodies.particles.size()
             << " body particles)\n"
             << "  frontiers: " << scene.frontiers.size() << ", probes: " << scene.probes.size()
             << "\n"
             << "  first dt = " << dt << " s, about "
-            << static_cast<long>(std::ceil((scene.time.end - scene.time.start) / dt))
+            << number_text(std::ceil((scene.time.end - scene.time.start) / dt))
             << " steps to t = " << scene.time.end << " s\n"
             << "  stages:";
   for (const std::string& s : m.stages) std::cout << " " << s;
@@ -66,11 +67,15 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool quiet = false;
 
+  // Ranges with integer ends: CLI11's NonNegativeNumber names 1.8e308 in all its 309 digits.
+  const CLI::Range kThreadCount(0, 4096);
+
   CLI::App* run_cmd = app.add_subcommand("run", "run one simulation");
   run_cmd->add_option("scene", scene_file, "scene file (YAML)")->required();
   run_cmd->add_option("-o,--out", out_dir, "output directory");
   run_cmd->add_option("--set", sets, "override a scene key: KEY=VALUE (dotted path)");
-  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  run_cmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")
+      ->check(kThreadCount);
   run_cmd->add_flag("--quiet", quiet, "no progress bar or log on stderr");
 
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print what it builds");
@@ -83,22 +88,28 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("case", case_dir, "case folder (holding scene.yaml)")->required();
   validate_cmd->add_option("-o,--out", out_dir, "output directory");
   validate_cmd->add_option("--set", sets, "override a scene key for every run: KEY=VALUE");
-  validate_cmd->add_option("--threads", threads, "OpenMP threads");
-  validate_cmd->add_option("--levels", vopt.levels, "run only the first N resolutions");
+  validate_cmd->add_option("--threads", threads, "OpenMP threads")->check(kThreadCount);
+  validate_cmd->add_option("--levels", vopt.levels, "run only the first N resolutions")
+      ->check(CLI::Range(0, 1000));
   validate_cmd->add_flag("--quiet", quiet, "no progress bar");
 
   BenchOptions bopt;
   CLI::App* bench_cmd = app.add_subcommand("bench", "fluid-step throughput on this machine");
-  bench_cmd->add_option("--particles", bopt.particles, "about this many fluid particles");
-  bench_cmd->add_option("--steps", bopt.steps, "timed steps (after a warm-up)");
-  bench_cmd->add_option("--warmup", bopt.warmup, "untimed steps first");
-  bench_cmd->add_option("--threads", bopt.threads, "OpenMP threads");
+  bench_cmd->add_option("--particles", bopt.particles, "about this many fluid particles")
+      ->check(CLI::Range(1L, 2'000'000'000L));
+  bench_cmd->add_option("--steps", bopt.steps, "timed steps (after a warm-up)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
+  bench_cmd->add_option("--warmup", bopt.warmup, "untimed steps first")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  bench_cmd->add_option("--threads", bopt.threads, "OpenMP threads")->check(kThreadCount);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line, like every other bad input (CLI11's own output adds a second one).
+    std::cerr << "flotsam: " << e.what() << " (flotsam --help lists the options)\n";
+    return 2;
   }
 
   try {
@@ -120,6 +131,10 @@ int main(int argc, char** argv) {
   } catch (const flotsam::UnstableRun& e) {
     std::cerr << "flotsam: unstable: " << e.what() << "\n";
     return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "flotsam: out of memory: the scene needs more memory than this machine gives; "
+                 "a coarser resolution.dx (fewer particles) or a smaller domain needs less\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "flotsam: internal error: " << e.what() << "\n";
     return 1;

@@ -40,7 +40,12 @@ bool body_contains(const BodyModel& body, const Vec3& p, int dim) {
 
 // Mass properties: the mesh's (uniform density) unless the scene gives mass, density or inertia.
 void set_mass_properties(const BodySpec& spec, int dim, BodyModel& b) {
-  const VolumeProperties v = dim == 2 ? area_properties(b.outline) : volume_properties(b.mesh);
+  VolumeProperties v;
+  try {
+    v = dim == 2 ? area_properties(b.outline) : volume_properties(b.mesh);
+  } catch (const InputError& e) {  // it knows the mesh, not which body it is
+    throw InputError(spec.where, "body '" + spec.name + "': " + e.detail());
+  }
   if (!(v.volume > 0.0))
     throw InputError(spec.where, "body '" + spec.name + "': its mesh " + spec.mesh.string() +
                                      " encloses no volume" +
@@ -54,6 +59,12 @@ void set_mass_properties(const BodySpec& spec, int dim, BodyModel& b) {
   const double density = spec.density ? *spec.density : *spec.mass / v.volume;
   b.mass = density * v.volume;
   b.inertia = spec.inertia ? *spec.inertia : Mat3(density * v.inertia);
+  // Each number was finite, but mass / volume or density x volume need not be (1e308 kg).
+  if (!(std::isfinite(b.mass) && b.inertia.allFinite()))
+    throw InputError(spec.where, "body '" + spec.name + "': its mass (" + number_text(b.mass) +
+                                     " kg) or inertia is not a finite number for its volume of " +
+                                     number_text(v.volume) + " m" + (dim == 2 ? "2" : "3") +
+                                     "; check mass, density and scale");
 }
 
 void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySetup& setup) {
@@ -69,7 +80,7 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
           throw InputError(scene.bodies[&b - setup.bodies.data()].where,
                            "body '" + b.name + "' starts inside frontier '" +
                                scene.frontiers[f].name + "': its particle at " + point_text(p) +
-                               " is " + std::to_string(-d.distance) +
+                               " is " + number_text(-d.distance) +
                                " m behind that frontier's surface; move the body into the fluid "
                                "region (its position is its centre of mass)");
         }
@@ -108,7 +119,11 @@ BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double dep
     BodyModel b;
     b.name = spec.name;
     b.kinematic = spec.motion == BodyMotion::Kinematic;
-    b.mesh = import_checked_mesh(spec.mesh, spec.where, /*allow_open=*/false);
+    try {
+      b.mesh = import_checked_mesh(spec.mesh, spec.where, /*allow_open=*/false);
+    } catch (const InputError& e) {  // the key names the list item; a user knows the name
+      throw InputError(spec.where, "body '" + spec.name + "': " + e.detail());
+    }
     place_mesh(b.mesh, spec.scale, spec.orientation, spec.position);
     b.bounds = b.mesh.bounds();
     if (dim == 2) b.outline = cross_section_y0(b.mesh);

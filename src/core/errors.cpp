@@ -22,8 +22,16 @@ std::string point_text(const Vec3& p) {
   return s.str();
 }
 
+std::string number_text(double value) {
+  std::ostringstream s;
+  s.precision(6);
+  s << value;
+  return s.str();
+}
+
 InputError::InputError(SourceLocation where, const std::string& what)
     : std::runtime_error(where.describe().empty() ? what : where.describe() + ": " + what),
-      where_(std::move(where)) {}
+      where_(std::move(where)),
+      detail_(what) {}
 
 }  // namespace flotsam

@@ -26,7 +26,12 @@ Vec3 into_fluid(const Vec3& outward, FluidSide side) {
 
 TriangleMesh frontier_mesh(const FrontierSpec& frontier) {
   if (frontier.mesh) {
-    TriangleMesh mesh = import_checked_mesh(*frontier.mesh, frontier.where, /*allow_open=*/true);
+    TriangleMesh mesh;
+    try {
+      mesh = import_checked_mesh(*frontier.mesh, frontier.where, /*allow_open=*/true);
+    } catch (const InputError& e) {  // the key names the list item; a user knows the name
+      throw InputError(frontier.where, "frontier '" + frontier.name + "': " + e.detail());
+    }
     place_mesh(mesh, frontier.scale, frontier.orientation, frontier.position);
     return mesh;
   }

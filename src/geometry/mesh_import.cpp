@@ -11,7 +11,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <fstream>
+
+#include "flotsam/geometry/assimp_guards.hpp"
+#include "flotsam/geometry/ply_header.hpp"
 
 namespace flotsam {
 
@@ -19,7 +23,20 @@ namespace {
 
 constexpr double kWeldTolerance = 1e-9;  // of the bounding-box diagonal
 
+// assimp picks its reader by extension and contents; its own message names neither.
+constexpr const char* kFormatHint =
+    "; check that it is a mesh in a format assimp reads (OBJ, STL, PLY, glTF, ...) whose "
+    "extension matches its contents";
+
 std::string quoted(const std::filesystem::path& file) { return "'" + file.string() + "'"; }
+
+// assimp's message as one clause of ours: no trailing full stop, space or newline.
+std::string clause(std::string message) {
+  while (!message.empty() &&
+         (message.back() == '.' || std::isspace(static_cast<unsigned char>(message.back()))))
+    message.pop_back();
+  return message;
+}
 
 void require_readable_file(const std::filesystem::path& file, const SourceLocation& where) {
   std::error_code ec;
@@ -81,7 +98,9 @@ std::string count(int n, const std::string& what) {
 
 TriangleMesh import_mesh(const std::filesystem::path& file, const SourceLocation& where) {
   require_readable_file(file, where);
+  if (looks_like_ply(file)) check_ply_header(file, where);  // before assimp can crash on it
   Assimp::Importer importer;
+  importer.SetIOHandler(new ReadLimitedIOSystem);  // the importer owns and deletes it
   importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_PreTransformVertices | aiProcess_FindDegenerates |
@@ -90,16 +109,19 @@ TriangleMesh import_mesh(const std::filesystem::path& file, const SourceLocation
   try {
     scene = importer.ReadFile(file.string(), flags);
   } catch (const std::exception& e) {  // assimp reports through null, but be safe on odd input
-    throw InputError(where, "mesh file " + quoted(file) + " could not be read: " + e.what());
+    throw InputError(where, "mesh file " + quoted(file) +
+                                " could not be read: " + clause(e.what()) + kFormatHint);
   }
   if (scene == nullptr) {
-    throw InputError(
-        where, "mesh file " + quoted(file) + " could not be read: " + importer.GetErrorString());
+    throw InputError(where, "mesh file " + quoted(file) + " could not be read: " +
+                                clause(importer.GetErrorString()) + kFormatHint);
   }
   TriangleMesh mesh = merge_meshes(*scene);
   weld(mesh);
   if (mesh.triangles.empty()) {
-    throw InputError(where, "mesh file " + quoted(file) + " has no (non-degenerate) triangles");
+    throw InputError(where, "mesh file " + quoted(file) +
+                                " has no (non-degenerate) triangles; a frontier, a body or a "
+                                "fluid block needs a surface of triangles (or polygons)");
   }
   return mesh;
 }

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <utility>
 
 #include "flotsam/io/scene_bodies.hpp"
+#include "flotsam/io/scene_document.hpp"
 #include "flotsam/io/scene_override.hpp"
 #include "flotsam/io/scene_reader.hpp"
 #include "flotsam/io/scene_shapes.hpp"
@@ -84,7 +86,8 @@ TimeSpec read_time(const Field& f) {
                   scene_yaml::show(spec.start) + ")");
   if (const Field cfl = f["cfl"]; cfl.exists()) {
     spec.cfl = cfl.number();
-    if (!(spec.cfl > 0.0 && spec.cfl <= 1.0)) cfl.fail("cfl must be in (0, 1]; the paper uses 0.1");
+    if (!(spec.cfl > 0.0 && spec.cfl <= 1.0))
+      cfl.fail("cfl must be in (0, 1], not " + scene_yaml::show(spec.cfl) + "; the paper uses 0.1");
   }
   return spec;
 }
@@ -194,6 +197,22 @@ OutputSpec read_output(const Field& f) {
   return spec;
 }
 
+// An interval far below the run's length asks for more frames or rows than a disk holds, and
+// the run would spend its time counting output times (an interval of 1e-300 s never ends).
+void check_output_intervals(const Field& f, const OutputSpec& out, const TimeSpec& time) {
+  constexpr double kMostOutputs = 1e8;
+  const double span = time.end - time.start;
+  for (const auto& [key, every] :
+       {std::pair{"every", out.every}, std::pair{"probes_every", out.probes_every},
+        std::pair{"bodies_every", out.bodies_every}})
+    if (every > 0.0 && span / every > kMostOutputs)
+      f[key].fail("an interval of " + scene_yaml::show(every) + " s" +
+                  (f[key].exists() ? "" : " (the default)") + " gives " +
+                  scene_yaml::show(span / every) + " outputs over the run's " +
+                  scene_yaml::show(span) + " s, more than " + scene_yaml::show(kMostOutputs) +
+                  "; give at least " + scene_yaml::show(span / kMostOutputs) + " s");
+}
+
 WatchdogSpec read_watchdog(const Field& f) {
   f.expect_map({"min_density_ratio", "max_density_ratio", "min_dt_ratio"});
   WatchdogSpec spec;
@@ -264,34 +283,10 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
   scene.impact = scene_yaml::read_impact(root["impact"]);
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);
+  check_output_intervals(root["output"], scene.output, scene.time);
   scene.watchdog = read_watchdog(root["watchdog"]);
   if (root["validation"].exists()) scene.validation = read_validation(root["validation"], ctx);
   return scene;
-}
-
-// The first document of `text`, which must be a non-empty mapping and the only document.
-YAML::Node load_document(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        SourceLocation{file, e.mark.line + 1, e.mark.column + 1, ""},
-        "YAML syntax error: " + e.msg +
-            "; check the indentation, colons and brackets on or just before this line");
-  }
-  if (documents.empty() || documents[0].IsNull())
-    throw InputError(SourceLocation{file, 0, 0, ""},
-                     "the scene is empty; it needs at least dimensions, fluid, resolution, time "
-                     "and fluid_blocks");
-  if (documents.size() > 1)
-    throw InputError(SourceLocation{file, documents[1].Mark().line + 1, 0, ""},
-                     "a scene is one YAML document; remove the '---' that starts a second one");
-  if (!documents[0].IsMap())
-    throw InputError(SourceLocation{file, documents[0].Mark().line + 1, 0, ""},
-                     "the top level of a scene must be a mapping of keys (dimensions: 3, ...), "
-                     "not a list or a single value");
-  return documents[0];
 }
 
 }  // namespace
@@ -299,7 +294,7 @@ YAML::Node load_document(const std::string& text, const std::string& file) {
 Scene parse_scene(const std::string& yaml_text, const std::filesystem::path& file,
                   const std::vector<Override>& overrides) {
   scene_yaml::Source source{file.string(), {}};
-  const YAML::Node root = load_document(yaml_text, source.file);
+  const YAML::Node root = scene_yaml::load_scene_document(yaml_text, source.file);
   source.overridden = scene_yaml::apply_overrides(root, overrides);
   try {
     return read_scene(Field::root(source, root),

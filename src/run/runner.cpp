@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -96,9 +97,27 @@ struct Schedule {
 
 }  // namespace
 
+// A folder that cannot be made or written is bad input (an option), found before set-up rather
+// than as an internal error from the first file written.
+void prepare_output_folder(const std::filesystem::path& dir) {
+  const SourceLocation where{"-o " + dir.string(), 0, 0, ""};
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(where, "the output folder cannot be made (" +
+                                (ec ? ec.message() : std::string("a file has that name")) +
+                                "); give -o a folder you may write to");
+  const std::filesystem::path probe = dir / ".flotsam-write-test";
+  if (!std::ofstream(probe))
+    throw InputError(where,
+                     "the output folder cannot be written to; give -o a folder you may "
+                     "write to");
+  std::filesystem::remove(probe, ec);
+}
+
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  std::filesystem::create_directories(options.out_dir);
+  prepare_output_folder(options.out_dir);
   const auto summary_file = options.out_dir / "summary.json";
   RunLog log(options.out_dir / "run.log", !options.quiet);
   RunResult result;

@@ -8,6 +8,7 @@
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
+#include "flotsam/run/setup_limits.hpp"
 
 namespace flotsam {
 namespace {
@@ -88,6 +89,7 @@ Simulation::Simulation(const Scene& scene) {
   sort_particles();
   predict(0.0);
   evaluate_rates();
+  check_clock_advances(scene, next_dt());
   state_.stage_seconds.clear();
 }
 
@@ -234,13 +236,21 @@ void Simulation::build_frontiers() {
                      "(a tank) or a 'domain: {min, max}' box");
   }
   model_.floor_z = bounds ? bounds->min.z() : model_.domain.min.z();
+  check_grid_fits(scene, model_.domain, 2.0 * model_.k.h);
   state_.grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
   state_.solid_grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
 
   if (!sa.faces.empty()) {
     const Kernel base{model_.k.base, dim, model_.k.h};
     const Kernel pressure{model_.k.pressure, dim, model_.k.h};
-    model_.walls.emplace(sa, base, pressure);
+    try {
+      model_.walls.emplace(sa, base, pressure);
+    } catch (const std::length_error& e) {  // its dense grid of cells ~h over the walls
+      throw InputError(SourceLocation{scene.file.string(), 0, 0, "resolution.dx"},
+                       std::string(e.what()) +
+                           "; raise resolution.dx, or use kind: particles for frontiers this "
+                           "large");
+    }
     std::ostringstream s;
     s << "semi-analytic frontiers: " << sa.faces.size() << " faces, set-up "
       << model_.walls->setup_seconds() << " s, " << model_.walls->memory_bytes() / 1024
@@ -273,15 +283,21 @@ void Simulation::build_fluid() {
   const Scene& scene = model_.scene;
   const FluidConstants& k = model_.k;
   const WallGeometry& pw = model_.particle_walls;
+  // terms() knows the side of a semi-analytic wall only within 2h of it; farther away (a block
+  // reaching past the tank) the nearest face's side says whether a particle is in the fluid.
+  const WallGeometry sa =
+      model_.walls ? build_wall_geometry(scene, FrontierKind::SemiAnalytic) : WallGeometry{};
   long removed = 0, displaced = 0;
   std::int32_t next_id = 0;
   for (const FluidBlockSpec& block : scene.fluid_blocks) {
     std::vector<Vec3> points;
     if (block.box) {
+      check_lattice_fits(*block.box, k.dx, k.dim, next_id, block.where);
       points = fill_box(*block.box, k.dx, k.dim);
     } else {
       TriangleMesh mesh = import_checked_mesh(*block.mesh, block.where, /*allow_open=*/false);
       place_mesh(mesh, block.scale, block.orientation, block.position);
+      check_lattice_fits(mesh.bounds(), k.dx, k.dim, next_id, block.where);
       points = fill_mesh(mesh, k.dx, k.dim);
     }
     // Keep only particles inside the fluid region: a block may overlap a wall or an obstacle.
@@ -290,7 +306,10 @@ void Simulation::build_fluid() {
     for (const Vec3& p : points) {
       bool inside = true;
       WallTerms t;
-      if (model_.walls && model_.walls->terms(p, t)) inside = t.distance > 0.25 * k.dx;
+      if (model_.walls && model_.walls->terms(p, t))
+        inside = t.distance > 0.25 * k.dx;
+      else if (model_.walls)
+        inside = nearest_wall(sa, p).distance > 0.0;
       if (inside && !pw.faces.empty()) inside = nearest_wall(pw, p).distance > 0.25 * k.dx;
       // METHOD.md section 3: fluid inside a body or nearer its surface than dx/2 goes (a
       // particle exactly dx/2 away, as on a lattice aligned with a face, stays).
@@ -302,9 +321,17 @@ void Simulation::build_fluid() {
     }
     removed += static_cast<long>(points.size() - kept.size());
     if (kept.empty())
-      throw InputError(block.where, "this fluid block holds no particle at dx = " +
-                                        std::to_string(k.dx) +
-                                        " m inside the frontiers: check its size and position");
+      throw InputError(block.where,
+                       "this fluid block holds no particle at dx = " + number_text(k.dx) +
+                           " m inside the frontiers: check its size and position");
+    // Only a `domain` given in the scene can be smaller than the fluid (the default one holds
+    // every frontier); a particle outside it would stop the run at its first step.
+    for (const Vec3& p : kept)
+      if (state_.grid.cell_of(p.x(), p.y(), p.z()) < 0)
+        throw InputError(block.where, "this fluid block reaches outside the domain " +
+                                          point_text(model_.domain.min) + " - " +
+                                          point_text(model_.domain.max) + " (its particle at " +
+                                          point_text(p) + "); enlarge 'domain' or move the block");
     // Hydrostatic start: p = rho_ref g.(x - x_s), x_s on the block's free surface, half a
     // spacing above its top particles; rho from the equation of state eq. (3).
     double top = std::numeric_limits<double>::infinity();
@@ -329,6 +356,14 @@ void Simulation::sort_particles() {
   const long outside = state_.grid.sort(f.x.data(), f.y.data(), f.z.data(), f.size(), state_.order);
   if (outside >= 0) {
     std::ostringstream s;
+    // A NaN position is "outside" too, but it is a blow-up, not a particle leaving the domain.
+    if (!f.position(outside).allFinite()) {
+      s << "fluid particle " << f.id[outside] << " reached a non-finite position "
+        << point_text(f.position(outside)) << " at t = " << state_.t << " s (step " << state_.steps
+        << "): the step blew up; lower time.cfl, or check the scene's "
+        << "sound_speed (" << model_.k.c << " m/s) and gravity";
+      throw UnstableRun(s.str());
+    }
     s << "fluid particle " << f.id[outside] << " left the domain at "
       << point_text(f.position(outside)) << " at t = " << state_.t << " s (step "
       << state_.steps << ") with velocity " << point_text(f.velocity(outside))

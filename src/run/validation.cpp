@@ -133,7 +133,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
                      "validation.dx lists no resolution");
   const std::size_t levels =
       options.levels > 0 ? std::min<std::size_t>(options.levels, v.dx.size()) : v.dx.size();
-  std::filesystem::create_directories(options.run.out_dir);
+  prepare_output_folder(options.run.out_dir);
   std::ofstream csv(options.run.out_dir / "validation.csv");
   csv << "case,dx,n_particles,steps,wall_s,metric,error\n";
   csv.precision(9);

@@ -21,16 +21,21 @@ struct SourceLocation {
 
 // A point as messages show it: "(x, y, z)", 6 significant digits.
 std::string point_text(const Vec3& p);
+// A number as messages show it: 6 significant digits, "1e+300" rather than 300 digits.
+std::string number_text(double value);
 
 // Bad input: a scene, a mesh or an option. Exit code 2.
 class InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, const std::string& what);
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  explicit InputError(const std::string& what) : std::runtime_error(what), detail_(what) {}
   const SourceLocation& where() const { return where_; }
+  // What is wrong, without the location: for a caller that adds what it knows ("body 'cube': ").
+  const std::string& detail() const { return detail_; }
 
  private:
   SourceLocation where_;
+  std::string detail_;
 };
 
 // The watchdog stopped the run (NaN, density out of range, dt collapse...). Exit code 3.

@@ -23,6 +23,10 @@ struct RunResult {
 // Throws InputError for a scene that cannot be built (after writing summary.json "error").
 RunResult run_scene(const Scene& scene, const RunOptions& options);
 
+// Makes the -o folder if need be; throws InputError naming the option when it cannot be made or
+// written to.
+void prepare_output_folder(const std::filesystem::path& dir);
+
 // The version string written into summaries.
 const char* flotsam_version();
 
