@@ -13,6 +13,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FLOTSAM_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(FLOTSAM_TESTS "Build the GoogleTest suites" ON)
+option(FLOTSAM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLOTSAM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+
+# Before any target, so that the library, the executable, the tests and the fuzz targets all get
+# the same instrumentation: a sanitizer sees only the code it was compiled into. Fuzzing implies
+# both sanitizers, with undefined behaviour fatal (else libFuzzer never hears of it), and
+# coverage feedback in our code, not only in the fuzz targets.
+if(FLOTSAM_SANITIZE OR FLOTSAM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FLOTSAM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
@@ -60,4 +74,7 @@ target_link_libraries(flotsam PRIVATE flotsam_lib CLI11::CLI11)
 if(FLOTSAM_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FLOTSAM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -9,5 +9,12 @@ target_include_directories(flotsam_tests PRIVATE ${CMAKE_SOURCE_DIR}/include ${H
 target_compile_definitions(flotsam_tests PRIVATE
   FLOTSAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FLOTSAM_BINARY="$<TARGET_FILE:flotsam>")
 add_dependencies(flotsam_tests flotsam)
-gtest_discover_tests(flotsam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# A sanitized build runs the case tests several times slower; give them room rather than let a
+# timeout hide a finding.
+if(FLOTSAM_SANITIZE)
+  set(FLOTSAM_TEST_TIMEOUT 3600)
+else()
+  set(FLOTSAM_TEST_TIMEOUT 600)
+endif()
+gtest_discover_tests(flotsam_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${FLOTSAM_TEST_TIMEOUT})
 add_subdirectory(bench)

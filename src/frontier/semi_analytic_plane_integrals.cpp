@@ -86,12 +86,15 @@ PlaneValues PlaneIntegrals::at(double d) const {
   if (x >= 2.0) return {};
   const Lagrange4 l = lagrange4_stencil(x / step_, intervals_);
   const int i0 = l.first;
-  const auto [w0, w1, w2, w3] = l.w;
+  // Weights by name rather than a structured binding: clang 14's lambdas cannot capture one.
+  const std::array<double, 4>& w = l.w;
   const PlaneValues& a = table_[i0];
   const PlaneValues& b = table_[i0 + 1];
   const PlaneValues& c = table_[i0 + 2];
   const PlaneValues& e = table_[i0 + 3];
-  auto mix = [&](double PlaneValues::*f) { return w0 * a.*f + w1 * b.*f + w2 * c.*f + w3 * e.*f; };
+  auto mix = [&](double PlaneValues::*f) {
+    return w[0] * a.*f + w[1] * b.*f + w[2] * c.*f + w[3] * e.*f;
+  };
   return {mix(&PlaneValues::gamma),    mix(&PlaneValues::grad_p), mix(&PlaneValues::moment_n),
           mix(&PlaneValues::moment_t), mix(&PlaneValues::grad_b), mix(&PlaneValues::visc_b)};
 }
@@ -99,9 +102,11 @@ PlaneValues PlaneIntegrals::at(double d) const {
 PlaneValues PlaneIntegrals::extended(double d) const {
   if (d >= 0.0) return at(d);
   const double s = 0.15 * h_;  // nodes at d = 0, s, 2s, 3s
-  const auto [w0, w1, w2, w3] = lagrange4_weights(d / s);
+  const std::array<double, 4> w = lagrange4_weights(d / s);
   const PlaneValues a = at(0.0), b = at(s), c = at(2.0 * s), e = at(3.0 * s);
-  auto mix = [&](double PlaneValues::*f) { return w0 * a.*f + w1 * b.*f + w2 * c.*f + w3 * e.*f; };
+  auto mix = [&](double PlaneValues::*f) {
+    return w[0] * a.*f + w[1] * b.*f + w[2] * c.*f + w[3] * e.*f;
+  };
   return {mix(&PlaneValues::gamma),    mix(&PlaneValues::grad_p), mix(&PlaneValues::moment_n),
           mix(&PlaneValues::moment_t), mix(&PlaneValues::grad_b), mix(&PlaneValues::visc_b)};
 }
