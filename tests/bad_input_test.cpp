@@ -352,6 +352,75 @@ INSTANTIATE_TEST_SUITE_P(
                  {":11", "(bodies.0)", "body 'cube'", "no volume"}}),
     [](const auto& info) { return info.param.name; });
 
+// Impacts, the body continuity and checkpoints: the keys that came with the impact models and
+// restarts, and bodies overlapping frontiers on the code paths those models add (Bullet's contacts,
+// the paper's boundary force, dry scenes with no fluid at all).
+const std::string kBodyThroughTheWall =
+    body("cube", "mesh: cube.obj, mass: 0.1, position: [0.39, 0.2, 0.2]");
+
+INSTANTIATE_TEST_SUITE_P(
+    ImpactsAndCheckpoints, BadInputTest,
+    ::testing::Values(
+        BadInput{
+            "RestitutionAboveOne",
+            base({}, {"impact: {model: bullet, restitution: 1.5}"}),
+            {":10", "(impact.restitution)", "above 1 makes impacts create energy", "give 0 to 1"}},
+        BadInput{"NegativeRestitution",
+                 base({}, {"impact: {model: bullet, restitution: -0.1}"}),
+                 {":10", "(impact.restitution)", "must be >= 0, not -0.1"}},
+        BadInput{"NanRestitution",
+                 base({}, {"impact: {model: bullet, restitution: .nan}"}),
+                 {":10", "(impact.restitution)", "finite number"}},
+        BadInput{"NegativeFriction",
+                 base({}, {"impact: {model: bullet, friction: -1}"}),
+                 {":10", "(impact.friction)", "must be >= 0, not -1"}},
+        BadInput{
+            "UnknownImpactModel",
+            base({}, {"impact: {model: rigid}"}),
+            {":10", "(impact.model)", "unknown model 'rigid'", "none, boundary-force, bullet"}},
+        BadInput{"UnknownImpactKey",
+                 base({}, {"impact: {model: bullet, restitusion: 0.5}"}),
+                 {":10", "(impact.restitusion)", "did you mean 'restitution'?"}},
+        BadInput{"UnknownBodyContinuity",
+                 base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: mirror}"}}),
+                 {":3", "(fluid.body_continuity)", "'mirror'",
+                  "mirrored-flow, mirrored-flow-shepard, own-velocity"}},
+        BadInput{"NegativeCheckpointInterval",
+                 base({}, {"output: {checkpoint_every: -1}"}),
+                 {":10", "(output.checkpoint_every)", "must be >= 0, not -1"}},
+        // Counting checkpoint times of 1e-300 s once never ended, as frames did.
+        BadInput{
+            "CheckpointIntervalFarTooSmall",
+            base({}, {"output: {checkpoint_every: 1e-300}"}),
+            {":10", "(output.checkpoint_every)", "outputs over the run", "give at least 1e-10 s"}},
+        BadInput{"BodyThroughTheWallWithBulletContacts",
+                 with_bodies({kBodyThroughTheWall, "impact: {model: bullet}"}),
+                 {":11", "(bodies.0)", "body 'cube' starts inside frontier 'tank'"}},
+        BadInput{"BodyThroughTheWallWithBoundaryForce",
+                 with_bodies({kBodyThroughTheWall, "impact: {model: boundary-force}"}),
+                 {":11", "(bodies.0)", "body 'cube' starts inside frontier 'tank'"}},
+        BadInput{"BodyThroughASemiAnalyticWall",
+                 base({{7, kSemiAnalyticTank}}, {"bodies:", kBodyThroughTheWall}),
+                 {":11", "(bodies.0)", "body 'cube' starts inside frontier 'tank'"}},
+        // Dry scenes (bodies and frontiers, no fluid block): lines 8 and 9 hold the bodies.
+        BadInput{"DryBodyThroughTheTankWall",
+                 base({{8, "bodies:"}, {9, kBodyThroughTheWall}}, {"impact: {model: bullet}"}),
+                 {":9", "(bodies.0)", "body 'cube' starts inside frontier 'tank'"}},
+        BadInput{"DryBodiesInsideEachOther",
+                 base({{8, "bodies:"}, {9, body("a", kCube)}},
+                      {body("b", "mesh: cube.obj, mass: 0.1, position: [0.32, 0.3, 0.3]"),
+                       "impact: {model: boundary-force}"}),
+                 {":9", "(bodies.0)", "body 'a' starts inside body 'b'"}},
+        BadInput{"DrySceneWithoutFrontiers",
+                 "dimensions: 3\nfluid: {density: 1000, sound_speed: 20}\n"
+                 "resolution: {dx: 0.04}\ntime: {end: 0.01}\nbodies:\n" +
+                     body("cube", kCube) + "\n",
+                 {"(domain)", "nothing bounds the fluid or the bodies", "add a frontier"}},
+        BadInput{"NoFluidBlockAndNoBody",
+                 base({{8, ""}, {9, ""}}),
+                 {"(fluid_blocks)", "at least one fluid block or one body"}}),
+    [](const auto& info) { return info.param.name; });
+
 // The base scene, with and without a body, is good: the cases above fail for their own reason.
 TEST(BadInput, GoodSceneChecks) {
   Folder folder("GoodScene");
@@ -392,6 +461,37 @@ TEST(BadInput, UnreadableMesh) {
   fs::permissions(folder.path() / "locked.obj", fs::perms::none);
   expect_refused(run_flotsam(folder, "check scene.yaml"),
                  {"scene.yaml:11", "body 'cube'", "locked.obj", "cannot be read"}, "check");
+}
+
+// --restart names a checkpoint of this scene: a missing file, a folder, a file that is not HDF5,
+// an HDF5 file that is not a checkpoint, and checkpoints of another scene or resolution are each
+// one line naming the option and the file. (run only: check has no --restart.)
+TEST(BadInput, BadRestartsAreOneLine) {
+  Folder folder("BadRestarts");
+  folder.write("scene.yaml", base());
+  folder.write("other.yaml", with_bodies({body("cube", kCube)}));
+  const Outcome first = run_flotsam(folder, "run scene.yaml -o out --quiet");
+  ASSERT_EQ(first.code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(folder.path() / "out" / "checkpoint.h5"));
+  const std::string run = "run scene.yaml -o again --quiet --restart ";
+  const std::string give = "give the checkpoint.h5 of an earlier run's output directory";
+  expect_refused(run_flotsam(folder, run + "missing.h5"),
+                 {"--restart missing.h5", "no such checkpoint", give}, "missing");
+  expect_refused(run_flotsam(folder, run + "out"), {"--restart out:", "no such checkpoint"},
+                 "a folder");
+  expect_refused(run_flotsam(folder, run + "cube.obj"),
+                 {"--restart cube.obj", "unreadable checkpoint", "not an HDF5 file", give},
+                 "not HDF5");
+  expect_refused(run_flotsam(folder, run + "out/fields.h5"),
+                 {"--restart out/fields.h5", "not a flotsam checkpoint", give}, "fields.h5");
+  const std::string foreign[] = {"another scene or resolution",
+                                 "restart with the scene and --set options that wrote it"};
+  expect_refused(run_flotsam(folder, "run other.yaml -o again --quiet --restart out/checkpoint.h5"),
+                 {"--restart out/checkpoint.h5", foreign[0], foreign[1]}, "another scene");
+  expect_refused(run_flotsam(folder, run + "out/checkpoint.h5 --set resolution.dx=0.03"),
+                 {"--restart out/checkpoint.h5", "'fluid_x' holds 125 values", "needs 216",
+                  foreign[0], foreign[1]},
+                 "another resolution");
 }
 
 // Command-line options are input too.

@@ -31,7 +31,7 @@ struct Context {
 
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
-                "density_diffusion", "kernel", "pressure_gradient_kernel"});
+                "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity"});
   FluidSpec spec;
   spec.density = f["density"].positive_or(spec.density);
   const Field bulk = f["bulk_modulus"], sound = f["sound_speed"];
@@ -51,6 +51,11 @@ FluidSpec read_fluid(const Field& f) {
     spec.pressure_kernel = f["pressure_gradient_kernel"].word<PressureKernelKind>(
         {{"anti-clustering", PressureKernelKind::AntiClustering},
          {"same", PressureKernelKind::Same}});
+  if (f["body_continuity"].exists())
+    spec.body_continuity = f["body_continuity"].word<BodyContinuityKind>(
+        {{"mirrored-flow", BodyContinuityKind::MirroredFlow},
+         {"mirrored-flow-shepard", BodyContinuityKind::MirroredFlowShepard},
+         {"own-velocity", BodyContinuityKind::OwnVelocity}});
   return spec;
 }
 
@@ -188,11 +193,6 @@ OutputSpec read_output(const Field& f) {
   spec.probes_every = f["probes_every"].non_negative_or(spec.probes_every);
   spec.bodies_every = f["bodies_every"].non_negative_or(spec.bodies_every);
   spec.checkpoint_every = f["checkpoint_every"].non_negative_or(spec.checkpoint_every);
-  // A key that is read but not acted on would let a user believe the run is restartable.
-  if (spec.checkpoint_every > 0.0)
-    f["checkpoint_every"].fail(
-        "checkpoints are not written by this version of flotsam yet; remove checkpoint_every "
-        "(or set it to 0)");
   if (f["fields"].exists()) spec.fields = f["fields"].boolean();
   return spec;
 }
@@ -204,7 +204,8 @@ void check_output_intervals(const Field& f, const OutputSpec& out, const TimeSpe
   const double span = time.end - time.start;
   for (const auto& [key, every] :
        {std::pair{"every", out.every}, std::pair{"probes_every", out.probes_every},
-        std::pair{"bodies_every", out.bodies_every}})
+        std::pair{"bodies_every", out.bodies_every},
+        std::pair{"checkpoint_every", out.checkpoint_every}})
     if (every > 0.0 && span / every > kMostOutputs)
       f[key].fail("an interval of " + scene_yaml::show(every) + " s" +
                   (f[key].exists() ? "" : " (the default)") + " gives " +
@@ -275,11 +276,12 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
     scene.frontiers.push_back(read_frontier(frontiers[i], i, ctx));
   for (const Field& block : root["fluid_blocks"].items())
     scene.fluid_blocks.push_back(read_fluid_block(block, ctx));
-  if (scene.fluid_blocks.empty())
-    root["fluid_blocks"].fail(
-        "a scene needs at least one fluid block, e.g. fluid_blocks: "
-        "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
   scene.bodies = scene_yaml::read_bodies(root["bodies"], ctx.dimensions, ctx.folder);
+  // A dry scene (bodies and frontiers only: impact tests) is fine; an empty one is a mistake.
+  if (scene.fluid_blocks.empty() && scene.bodies.empty())
+    root["fluid_blocks"].fail(
+        "a scene needs at least one fluid block or one body, e.g. fluid_blocks: "
+        "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
   scene.impact = scene_yaml::read_impact(root["impact"]);
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);

@@ -9,6 +9,7 @@
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
 #include "flotsam/run/setup_limits.hpp"
+#include "flotsam/sph/mirror_velocity_Marrone2011.hpp"
 
 namespace flotsam {
 namespace {
@@ -35,6 +36,15 @@ BodyKinematics kinematics_of(const ScriptedMotion& m) {
   kin.velocity = m.velocity, kin.angular_velocity = m.angular_velocity;
   kin.acceleration = m.acceleration, kin.angular_acceleration = m.angular_acceleration;
   return kin;
+}
+
+BodyContinuity body_continuity(BodyContinuityKind k) {
+  switch (k) {
+    case BodyContinuityKind::MirroredFlowShepard: return BodyContinuity::MirrorShepard;
+    case BodyContinuityKind::OwnVelocity: return BodyContinuity::OwnVelocity;
+    case BodyContinuityKind::MirroredFlow: break;
+  }
+  return BodyContinuity::MirrorLinear;
 }
 
 Box grown(Box b, double margin, int dim) {
@@ -68,24 +78,29 @@ Simulation::Simulation(const Scene& scene) {
                    : k.base;
   k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
   state_.t = scene.time.start;
+  k.body_continuity = body_continuity(scene.fluid.body_continuity);
 
   build_frontiers();
   build_bodies();
   build_fluid();
-  // The stages built, in step order (DESIGN.md "One step"): only what the scene needs.
+  // The stages built, in step order (DESIGN.md "One step"): only what the scene needs. A dry
+  // scene (bodies and frontiers, no fluid: the impact tests) has no fluid stage at all.
   const bool bodies = !model_.bodies.bodies.empty();
+  model_.dry = state_.fluid.size() == 0;
+  const bool wet = !model_.dry;
   std::vector<std::string>& st = model_.stages;
-  st.push_back("neighbour-grid");
-  if (bodies)
-    st.insert(st.end(), {"rigid-step-bullet", "body-particles", "body-pressure"});
-  else if (state_.solids.size() > 0)
+  if (wet) st.push_back("neighbour-grid");
+  if (bodies) st.push_back(rigid_stage());
+  if (bodies && wet) st.insert(st.end(), {"body-particles", "body-pressure"});
+  else if (wet && state_.solids.size() > 0)
     st.push_back("particle-wall-pressure");
-  st.push_back("fluid-rates");
-  if (model_.walls) st.push_back("semi-analytic-frontiers");
-  if (bodies) st.push_back("body-loads");
+  if (wet) st.push_back("fluid-rates");
+  if (wet && model_.walls) st.push_back("semi-analytic-frontiers");
+  if (bodies && wet) st.push_back("body-loads");
+  if (state_.contacts) st.push_back("impact-boundary-force");
   st.insert(st.end(), {"integrate", "watchdog"});
 
-  if (bodies) sort_solids();
+  if (bodies && wet) sort_solids();
   sort_particles();
   predict(0.0);
   evaluate_rates();
@@ -97,17 +112,26 @@ void Simulation::build_bodies() {
   const Scene& scene = model_.scene;
   if (scene.bodies.empty()) return;
   const FluidConstants& k = model_.k;
-  // Every frontier, of both kinds, for the overlap check.
-  WallGeometry all_walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
-  for (const WallFace& f : model_.particle_walls.faces) all_walls.faces.push_back(f);
+  const WallGeometry& all_walls = model_.all_walls;  // for the overlap check and the contacts
   // Body particles reach 2h under the surface: every fluid particle in the support of a
   // surface particle then sees a full solid (METHOD.md section 3).
   model_.bodies = flotsam::build_bodies(scene, all_walls, 2.0 * k.h);
-  model_.acceleration_cap = 10.0 * k.g.norm();
+  // Without gravity (dry impact tests) there is no scale for a cap, and no fluid to need one.
+  model_.acceleration_cap =
+      k.g.norm() > 0.0 ? 10.0 * k.g.norm() : std::numeric_limits<double>::infinity();
   const BodySetup& setup = model_.bodies;
   const BodyParticleModel& pm = setup.particles;
 
-  state_.world = std::make_unique<RigidWorld>(k.g);
+  ContactSettings contacts;
+  if (scene.impact.model == ImpactModel::Bullet) {
+    contacts.enabled = model_.bullet_contacts = true;
+    contacts.restitution = scene.impact.restitution;
+    contacts.friction = scene.impact.friction;
+    // Hulls collide by polygon clipping on their own faces; the margin only pads Bullet's
+    // distance queries: a hundredth of the body-particle spacing.
+    contacts.margin = 0.01 * scene.body_dx();
+  }
+  state_.world = std::make_unique<RigidWorld>(k.g, contacts);
   for (const BodyModel& b : setup.bodies) {
     RigidBodySpec spec;
     spec.name = b.name;
@@ -119,6 +143,7 @@ void Simulation::build_bodies() {
     spec.angular_velocity = b.angular_velocity;
     spec.linear_factor = b.linear_free;
     spec.angular_factor = b.angular_free;
+    if (contacts.enabled) spec.surface = b.mesh;
     state_.world->add_body(spec);
     BodyKinematics kin;
     kin.centre = b.centre;
@@ -135,7 +160,35 @@ void Simulation::build_bodies() {
            << (k.dim == 2 ? " m2" : " m3");
     model_.setup_notes.push_back(note.str());
   }
+  if (contacts.enabled) {
+    // 2D frontiers (segments) become quads across the bodies' prisms, with room to spare.
+    double y_min = 0.0, y_max = 0.0;
+    for (const BodyModel& b : setup.bodies)
+      y_min = std::min(y_min, b.bounds.min.y() - 1.0), y_max = std::max(y_max, b.bounds.max.y() + 1.0);
+    for (const ContactFace& face : contact_faces(all_walls)) {
+      std::vector<Vec3> polygon;
+      for (const WallFace& piece : face.pieces) {
+        if (piece.c == piece.b) {
+          for (const Vec3& p : {piece.a, piece.b})
+            polygon.insert(polygon.end(), {Vec3(p.x(), y_min, p.z()), Vec3(p.x(), y_max, p.z())});
+        } else {
+          polygon.insert(polygon.end(), {piece.a, piece.b, piece.c});
+        }
+      }
+      // 2h deep: far more than a body moves in a step, and no deeper than the thinnest
+      // obstacle a scene resolves (a slab must not come out of the other side of a wall).
+      state_.world->add_frontier_face(polygon, face.normal, 2.0 * k.h);
+    }
+  }
+  if (scene.impact.model == ImpactModel::BoundaryForce) {
+    std::vector<std::string> frontier_names;
+    for (const FrontierSpec& f : scene.frontiers) frontier_names.push_back(f.name);
+    auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(),
+                                                         k.dim, frontier_names);
+    if (model->any_pair()) state_.contacts = std::move(model);
+  }
   state_.body_loads.assign(setup.bodies.size(), BodyLoad{});
+  state_.contact_loads.assign(setup.bodies.size(), BodyLoad{});
   for (std::size_t m = 0; m < pm.size(); ++m) {
     const BodyModel& b = setup.bodies[pm.body[m]];
     state_.solids.push_back(b.centre + pm.offset[m], pm.normal[m], pm.volume, 1, pm.body[m],
@@ -162,7 +215,11 @@ void Simulation::advance_bodies(double dt) {
                                       m.angular_velocity});
       state_.body_kinematics[i] = kinematics_of(m);
     } else {
-      const BodyLoad& load = state_.body_loads[i];
+      BodyLoad load = state_.body_loads[i];
+      if (state_.contacts) {
+        load.force += state_.contact_loads[i].force;
+        load.moment += state_.contact_loads[i].moment;
+      }
       // The first step is a half kick (Bullet adds the whole m g, so take half of it back),
       // which puts Bullet's velocities at half steps: a leap-frog, second order.
       if (first)
@@ -180,6 +237,13 @@ void Simulation::advance_bodies(double dt) {
     const double kick = first ? 0.5 * dt : dt;
     BodyKinematics& kin = state_.body_kinematics[i];
     kin.acceleration = (now.velocity - before.velocity) / kick;
+    if (model_.bullet_contacts) {
+      // What Bullet's contacts did: the momentum change beyond the load and gravity, along the
+      // free axes.
+      const Vec3 applied = state_.body_loads[i].force + bodies[i].mass * model_.k.g;
+      state_.contact_loads[i].force =
+          bodies[i].mass * kin.acceleration - bodies[i].linear_free.cwiseProduct(applied);
+    }
     kin.angular_acceleration = (now.angular_velocity - before.angular_velocity) / kick;
     kin.centre = now.centre;
     kin.rotation = now.rotation.toRotationMatrix();
@@ -195,6 +259,46 @@ void Simulation::advance_bodies(double dt) {
       throw UnstableRun(s.str());
     }
   }
+}
+
+// Without fluid no body particle is sorted (which is where a body leaving the domain is caught):
+// the centres are checked instead.
+void Simulation::check_bodies_in_domain() const {
+  const Box& d = model_.domain;
+  for (std::size_t b = 0; b < state_.body_kinematics.size(); ++b) {
+    const Vec3& c = state_.body_kinematics[b].centre;
+    const bool inside = model_.k.dim == 2
+                            ? c.x() >= d.min.x() && c.x() <= d.max.x() && c.z() >= d.min.z() && c.z() <= d.max.z()
+                            : (c.array() >= d.min.array()).all() && (c.array() <= d.max.array()).all();
+    if (inside) continue;
+    std::ostringstream m;
+    m << "body '" << model_.bodies.bodies[b].name << "' left the domain: its centre reached "
+      << point_text(c) << " at t = " << state_.t << " s (step " << state_.steps << "); the domain is "
+      << point_text(d.min) << " - " << point_text(d.max) << ". Enlarge 'domain' if it really goes there";
+    throw UnstableRun(m.str());
+  }
+}
+
+void Simulation::prepare_frame() {
+  if (!model_.dry || model_.bodies.bodies.empty()) return;
+  StageTimer timer{state_.stage_seconds, "output"};
+  place_body_particles(model_.bodies.particles, state_.body_kinematics, model_.acceleration_cap,
+                       state_.solids);
+}
+
+// The paper's impact forces at t; a contact that pumps energy stops the run, said with when.
+void Simulation::evaluate_contacts() {
+  try {
+    state_.contacts->evaluate(state_.body_kinematics, state_.contact_loads, state_.dt_now);
+  } catch (const UnstableRun& e) {
+    std::ostringstream m;
+    m << e.what() << " (at t = " << state_.t << " s, step " << state_.steps << ")";
+    throw UnstableRun(m.str());
+  }
+}
+
+const char* Simulation::rigid_stage() const {
+  return model_.bullet_contacts ? "rigid-step-bullet-contacts" : "rigid-step-bullet";
 }
 
 void Simulation::sort_solids() {
@@ -220,9 +324,11 @@ void Simulation::sort_solids() {
 void Simulation::build_frontiers() {
   const Scene& scene = model_.scene;
   const int dim = scene.dimensions;
-  const WallGeometry sa = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
+  model_.semi_analytic_walls = build_wall_geometry(scene, FrontierKind::SemiAnalytic);
   model_.particle_walls = build_wall_geometry(scene, FrontierKind::Particles);
+  const WallGeometry& sa = model_.semi_analytic_walls;
   const WallGeometry& pw = model_.particle_walls;
+  model_.all_walls = joined(sa, pw);
   std::optional<Box> bounds;
   for (const WallGeometry* g : {&sa, &pw})
     if (!g->faces.empty()) bounds = bounds ? merged(*bounds, g->bounds()) : g->bounds();
@@ -232,8 +338,8 @@ void Simulation::build_frontiers() {
     model_.domain = grown(*bounds, 4.0 * model_.k.h, dim);
   } else {
     throw InputError(SourceLocation{scene.file.string(), 0, 0, "domain"},
-                     "the scene has no frontiers, so nothing bounds the fluid: add a frontier "
-                     "(a tank) or a 'domain: {min, max}' box");
+                     "the scene has no frontiers, so nothing bounds the fluid or the bodies: add "
+                     "a frontier (a tank) or a 'domain: {min, max}' box");
   }
   model_.floor_z = bounds ? bounds->min.z() : model_.domain.min.z();
   check_grid_fits(scene, model_.domain, 2.0 * model_.k.h);
@@ -285,8 +391,7 @@ void Simulation::build_fluid() {
   const WallGeometry& pw = model_.particle_walls;
   // terms() knows the side of a semi-analytic wall only within 2h of it; farther away (a block
   // reaching past the tank) the nearest face's side says whether a particle is in the fluid.
-  const WallGeometry sa =
-      model_.walls ? build_wall_geometry(scene, FrontierKind::SemiAnalytic) : WallGeometry{};
+  const WallGeometry& sa = model_.semi_analytic_walls;
   long removed = 0, displaced = 0;
   std::int32_t next_id = 0;
   for (const FluidBlockSpec& block : scene.fluid_blocks) {
@@ -393,9 +498,18 @@ void Simulation::predict(double half_dt) {
 
 void Simulation::evaluate_rates() {
   const bool bodies = !model_.bodies.bodies.empty();
+  if (model_.dry) {  // no fluid: no fluid loads, only contacts
+    if (state_.contacts) {
+      StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
+      evaluate_contacts();
+    }
+    return;
+  }
   if (state_.solids.size() > 0) {
     StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
+    if (bodies && model_.k.body_continuity != BodyContinuity::OwnVelocity)
+      compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solids);
   }
   {
     StageTimer timer{state_.stage_seconds, "fluid-rates"};
@@ -417,6 +531,10 @@ void Simulation::evaluate_rates() {
     add_body_safety_reaction(model_.k, model_.bodies.particles, state_.body_kinematics,
                              state_.solids, state_.solid_grid, state_.grid, state_.fluid,
                              state_.body_loads, state_.safety);
+  }
+  if (state_.contacts) {
+    StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
+    evaluate_contacts();
   }
 }
 
@@ -456,6 +574,7 @@ void Simulation::step() {
   }
   // Land exactly on the end time rather than overshooting it.
   if (state_.t + dt > t_end) dt = std::max(t_end - state_.t, 1e-12 * dt);
+  state_.dt_now = dt;
   const double half = 0.5 * dt;
   {
     StageTimer timer{state_.stage_seconds, "integrate"};
@@ -468,8 +587,20 @@ void Simulation::step() {
   }
   if (state_.world) {
     {
-      StageTimer timer{state_.stage_seconds, "rigid-step-bullet"};
+      StageTimer timer{state_.stage_seconds, rigid_stage()};
       advance_bodies(dt);
+    }
+    if (model_.dry) {  // no fluid reads the body particles: placed for frames only (prepare_frame)
+      state_.t += dt;
+      {
+        StageTimer watch{state_.stage_seconds, "watchdog"};
+        check_bodies_in_domain();
+      }
+      evaluate_rates();
+      add_contact_impulses(dt);
+      state_.dt = dt;
+      ++state_.steps;
+      return;
     }
     StageTimer timer{state_.stage_seconds, "body-particles"};
     state_.capped_accelerations += place_body_particles(
@@ -494,10 +625,20 @@ void Simulation::step() {
       f.rho[i] += half * f.drho[i];
     }
   }
+  if (state_.world) add_contact_impulses(dt);
   state_.dt = dt;
   ++state_.steps;
   StageTimer timer{state_.stage_seconds, "watchdog"};
   check_state();
+}
+
+// Bullet's contact impulses act within single steps, which output rows rarely fall on: what
+// bodies.csv reports is the mean contact force since the previous row, from this running sum
+// (the paper's force at the step's end, or what Bullet's step did, times dt).
+void Simulation::add_contact_impulses(double dt) {
+  state_.contact_impulses.resize(state_.contact_loads.size(), Vec3::Zero());
+  for (std::size_t b = 0; b < state_.contact_loads.size(); ++b)
+    state_.contact_impulses[b] += dt * state_.contact_loads[b].force;
 }
 
 void Simulation::check_state() const {

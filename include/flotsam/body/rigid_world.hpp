@@ -12,8 +12,10 @@
 //    implicit body-frame step (its default);
 //  - mass properties are the caller's (from the closed mesh or the scene): Bullet's
 //    calculateLocalInertia is never called;
-//  - no contacts yet: each body has a placeholder shape with collision mask 0, so the broadphase
-//    never pairs anything (see "collision shape" in rigid_world.cpp for where contacts plug in);
+//  - contacts are Bullet's own only when asked (ContactSettings, impact.model: bullet): then each
+//    body collides through its mesh and the frontiers are static triangle meshes; otherwise every
+//    body has an empty shape with collision mask 0 and the broadphase never pairs anything (the
+//    paper's impact model, impact/boundary_force_Monaghan2005, then gives its forces as loads);
 //  - deterministic: same inputs, same binary, one thread -> bit-identical results; no global
 //    state of ours, so several worlds can coexist.
 //
@@ -21,11 +23,14 @@
 // path nor BT_USE_DOUBLE_PRECISION, whose absence would silently break Bullet's ABI.
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
+#include <vector>
 #include <memory>
 #include <string>
 
 #include "flotsam/core/types.hpp"
+#include "flotsam/geometry/triangle_mesh.hpp"
 
 namespace flotsam {
 
@@ -45,6 +50,18 @@ struct RigidBodySpec {
   // motion). Initial velocities must be 0 along locked axes.
   Vec3 linear_factor = Vec3::Ones();
   Vec3 angular_factor = Vec3::Ones();
+  // Its surface, world coordinates at set-up, closed and outward; used only with contacts. 2D: the
+  // prism as given (any thickness along y).
+  TriangleMesh surface;
+};
+
+// Bullet's own contacts (impact.model: bullet, METHOD.md section 4 and METHOD_NOTES.md 5.1, 5.3).
+// Bullet's defaults are sized for metre-scale game objects; these are ours.
+struct ContactSettings {
+  bool enabled = false;
+  double restitution = 1.0;  // of every contact (1: elastic, the paper's model)
+  double friction = 0.0;     // Coulomb coefficient of every contact (0: frictionless)
+  double margin = 0.0;       // collision margin (m) of every shape, > 0: a small part of dx_s
 };
 
 // All world frame; angular quantities about the centre of mass.
@@ -55,6 +72,16 @@ struct RigidBodyState {
   Vec3 angular_velocity = Vec3::Zero();
 };
 
+// Exactly what Bullet holds of a body between steps (loads are cleared by each step): its
+// centre-of-mass transform (basis rows, then origin) and velocities. Restoring it into a world
+// built from the same specs continues the run bit for bit (checkpoints). With Bullet's contacts,
+// the contact caches (warm starting) are not part of it: a restart during a contact differs at
+// the solver's tolerance.
+struct RigidBodyRaw {
+  std::array<double, 12> transform{};
+  Vec3 velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
+};
+
 // One btDiscreteDynamicsWorld and every Bullet object it uses. Movable, not copyable; a moved-from
 // world may only be destroyed or assigned to. Body indices are 0, 1, ... in the order of add_body.
 // Misuse (bad index, a load on a kinematic body) throws std::out_of_range / std::logic_error; a bad
@@ -62,7 +89,8 @@ struct RigidBodyState {
 // clip, throws UnstableRun naming the body.
 class RigidWorld {
  public:
-  explicit RigidWorld(const Vec3& gravity);  // Bullet adds m g to every dynamic body itself
+  // Bullet adds m g to every dynamic body itself.
+  explicit RigidWorld(const Vec3& gravity, const ContactSettings& contacts = {});
   ~RigidWorld();
   RigidWorld(RigidWorld&&) noexcept;
   RigidWorld& operator=(RigidWorld&&) noexcept;
@@ -70,6 +98,11 @@ class RigidWorld {
   RigidWorld& operator=(const RigidWorld&) = delete;
 
   int add_body(const RigidBodySpec& spec);  // returns its index
+
+  // With contacts: one planar face of a fixed frontier (its polygon, world coordinates, and its
+  // unit normal out of the wall), collided as a slab `thickness` deep behind the face. 2D faces
+  // are given as their quad across the bodies' thickness along y.
+  void add_frontier_face(const std::vector<Vec3>& polygon, const Vec3& normal, double thickness);
 
   // Dynamic bodies: the fluid's force and torque (about the centre of mass, world) for the coming
   // step, replacing any load set since the last step. Gravity is not part of it. Cleared by step().
@@ -89,6 +122,11 @@ class RigidWorld {
   // the target's) and the velocities it derives by finite differences over the last step, which
   // its contact solver would use. For checks and diagnostics.
   RigidBodyState bullet_state(int body) const;
+
+  // Checkpoints: Bullet's own state of a body, and its restoration (dynamic: pose and velocities;
+  // kinematic: the target, which is also where Bullet puts it).
+  RigidBodyRaw raw_state(int body) const;
+  void restore_raw_state(int body, const RigidBodyRaw& raw, const RigidBodyState& target);
 
   // Bullet's isActive(): true for every body, always (bodies never sleep).
   bool is_active(int body) const;

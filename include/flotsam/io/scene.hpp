@@ -18,6 +18,14 @@ enum class KernelKind { CubicSpline, WendlandC2 };
 // The kernel whose gradient the fluid pressure term uses: SPHERA's anti-clustering kernel
 // (Gallati & Braschi) or the same kernel as everything else.
 enum class PressureKernelKind { AntiClustering, Same };
+// The velocity body particles show the free-slip continuity term eq. (12)
+// (sph/mirror_velocity_Marrone2011.hpp): `mirrored-flow`, the fluid velocity at each body
+// particle's mirror point (a linear fit), mirrored about the body's normal velocity, the
+// default, for which the divergence is exact for a linear flow up to the surface;
+// `mirrored-flow-shepard`, the same with a Shepard average; `own-velocity`, the paper's eq. (12)
+// as written (each fluid particle's own velocity mirrored), which misses the velocity gradient
+// along the surface and gives bodies a drag and an added mass far too large.
+enum class BodyContinuityKind { MirroredFlow, MirroredFlowShepard, OwnVelocity };
 enum class FrontierKind { SemiAnalytic, Particles };
 // Which side of a frontier's surface holds the fluid: inside a tank, outside an obstacle.
 enum class FluidSide { Inside, Outside };
@@ -40,6 +48,7 @@ struct FluidSpec {
   double density_diffusion = 0.1;  // delta-SPH delta; 0 switches it off
   KernelKind kernel = KernelKind::CubicSpline;
   PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
+  BodyContinuityKind body_continuity = BodyContinuityKind::MirroredFlow;
 };
 
 struct ResolutionSpec {
@@ -130,7 +139,7 @@ struct ProbeSpec {
 struct OutputSpec {
   double every = 0.05;          // particle frames (fields.h5) every this many seconds
   double probes_every = 0.0;    // probes.csv; 0 means "as often as frames / 10"
-  double checkpoint_every = 0.0;  // the contract's key; > 0 is refused: no checkpoints yet
+  double checkpoint_every = 0.0;  // checkpoint.h5 every this many seconds (0: only at the end)
   double bodies_every = 0.0;    // bodies.csv; 0 means "as often as probes"
   bool fields = true;           // write fields.h5 at all
 };

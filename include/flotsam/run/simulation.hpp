@@ -22,6 +22,10 @@
 // Bullet's semi-implicit Euler is a leap-frog whose velocities live at half steps; the first step
 // gives the body half a kick so that they do, and the velocity the fluid sees (and bodies.csv
 // reports) is carried to the step's end: v(t) = v_bullet + dt/2 a.
+// Impacts (METHOD.md section 4): with impact.model boundary-force the paper's contact forces
+// (eq. 15-18) are evaluated with the fluid's loads and join them on the way to Bullet; with
+// impact.model bullet, Bullet's own contacts act inside its step and the contact force reported
+// is what its step did beyond the loads and gravity.
 // Stages a scene does not need are not built: the list is in Model::stages.
 #pragma once
 #include <chrono>
@@ -36,6 +40,8 @@
 #include "flotsam/body/rigid_world.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
+#include "flotsam/impact/boundary_force_Monaghan2005.hpp"
+#include "flotsam/io/checkpoint_h5.hpp"
 #include "flotsam/io/scene.hpp"
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
@@ -50,9 +56,13 @@ struct Model {
   Box domain;                               // particles outside stop the run
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
+  WallGeometry semi_analytic_walls;         // faces of the `kind: semi-analytic` frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
+  WallGeometry all_walls;                   // every frontier's faces (bodies' overlaps, contacts)
   BodySetup bodies;                         // rigid bodies and their body particles (may be none)
   double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
+  bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
+  bool dry = false;                         // no fluid at all: only bodies and contacts
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
@@ -65,12 +75,19 @@ struct State {
   RateDiagnostics diagnostics;
   double t = 0.0;
   double dt = 0.0;         // of the last step
+  double dt_now = 0.0;     // of the step being taken (0 before the first)
   double dt_first = 0.0;
   long steps = 0;
   // Rigid bodies (empty without them).
   std::unique_ptr<RigidWorld> world;
   std::vector<BodyKinematics> body_kinematics;  // at t, what the body particles follow
   std::vector<BodyLoad> body_loads;             // from the fluid, at t (eq. 7-8)
+  std::vector<BodyLoad> contact_loads;          // from contacts: at t (boundary-force), or over
+                                                // the last step (bullet)
+  std::vector<Vec3> contact_impulses;           // running sum of contact force x dt, per body
+  // The paper's impact model, with its held impact velocities (eq. 16); only when the scene
+  // uses it and something can touch.
+  std::unique_ptr<BoundaryForceContacts> contacts;
   std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
@@ -90,6 +107,15 @@ class Simulation {
   // Advances one step; throws UnstableRun with what diverged, where and when.
   void step();
 
+  // Checkpoints (simulation_checkpoint.cpp): the whole mutable state, and its restoration into a
+  // simulation built from the same scene (InputError when the checkpoint does not fit it). The
+  // restored simulation continues bit for bit as the saved one would have.
+  Checkpoint snapshot() const;
+  void restore(const Checkpoint& checkpoint);
+
+  // Before a particle frame is written: a dry scene (no fluid) moves its body particles only then.
+  void prepare_frame();
+
   // The dt the next step will take.
   double next_dt() const;
 
@@ -107,6 +133,10 @@ class Simulation {
   void predict(double half_dt);
   void evaluate_rates();
   void check_state() const;
+  const char* rigid_stage() const;  // the Bullet step's stage name
+  void check_bodies_in_domain() const;
+  void evaluate_contacts();
+  void add_contact_impulses(double dt);
 
   Model model_;
   State state_;
