@@ -43,8 +43,10 @@ std::vector<T> read_array(const H5::DataSet& set, const H5::PredType& mem_type) 
 }
 
 InputError bad(const std::filesystem::path& file, const std::string& what) {
-  return InputError(file.string() + ": " + what);
+  return InputError(SourceLocation{file.string(), 0, 0, ""}, what);
 }
+
+constexpr char kWhatToGive[] = "give the checkpoint.h5 of an earlier run's output directory";
 
 // The array `name` of `arrays`, checked for presence and size (0: any).
 template <class T>
@@ -52,11 +54,15 @@ const std::vector<T>& checked(const std::map<std::string, std::vector<T>>& array
                               const std::string& name, std::size_t size,
                               const std::filesystem::path& file) {
   const auto it = arrays.find(name);
-  if (it == arrays.end()) throw bad(file, "this checkpoint has no '" + name + "'");
+  if (it == arrays.end())
+    throw bad(file, "this checkpoint has no '" + name +
+                        "': it was written for another scene; restart with the scene and --set "
+                        "options that wrote it");
   if (size && it->second.size() != size)
     throw bad(file, "'" + name + "' holds " + std::to_string(it->second.size()) +
                         " values where this scene needs " + std::to_string(size) +
-                        ": the checkpoint was written for another scene or resolution");
+                        ": the checkpoint was written for another scene or resolution; restart "
+                        "with the scene and --set options that wrote it");
   return it->second;
 }
 
@@ -94,13 +100,14 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
 
 Checkpoint read_checkpoint(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file))
-    throw bad(file, "no such checkpoint (give the checkpoint.h5 of an earlier run's output directory)");
+    throw bad(file, std::string("no such checkpoint (") + kWhatToGive + ")");
   H5::Exception::dontPrint();
   Checkpoint c;
   c.file = file;
   try {
     const H5::H5File h5(file.string(), H5F_ACC_RDONLY);
-    if (read_string(h5, "format") != kMagic) throw bad(file, "not a flotsam checkpoint");
+    if (read_string(h5, "format") != kMagic)
+      throw bad(file, std::string("an HDF5 file but not a flotsam checkpoint; ") + kWhatToGive);
     c.scene = read_string(h5, "scene");
     c.version = read_string(h5, "version");
     for (hsize_t i = 0; i < h5.getNumObjs(); ++i) {
@@ -112,7 +119,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
         c.integers[name.substr(4)] = read_array<std::int64_t>(set, H5::PredType::NATIVE_INT64);
     }
   } catch (const H5::Exception& e) {
-    throw bad(file, "unreadable checkpoint (" + e.getDetailMsg() + ")");
+    throw bad(file, "unreadable checkpoint (" + e.getDetailMsg() +
+                        "): not an HDF5 file, or a damaged one; " + kWhatToGive);
   }
   return c;
 }

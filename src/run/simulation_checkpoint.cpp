@@ -161,7 +161,10 @@ void Simulation::restore(const Checkpoint& c) {
     try {
       s.contacts->restore_held_speeds(held);
     } catch (const std::invalid_argument& e) {
-      throw InputError(c.file.string() + ": " + e.what() + ": the checkpoint was written for another scene");
+      throw InputError(SourceLocation{c.file.string(), 0, 0, ""},
+                       std::string(e.what()) +
+                           ": the checkpoint was written for another scene; restart with the "
+                           "scene and --set options that wrote it");
     }
   }
   s.stage_seconds.clear();

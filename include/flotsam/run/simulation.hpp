@@ -56,6 +56,7 @@ struct Model {
   Box domain;                               // particles outside stop the run
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
+  WallGeometry semi_analytic_walls;         // faces of the `kind: semi-analytic` frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
   WallGeometry all_walls;                   // every frontier's faces (bodies' overlaps, contacts)
   BodySetup bodies;                         // rigid bodies and their body particles (may be none)
