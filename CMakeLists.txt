@@ -36,11 +36,27 @@ file(GLOB_RECURSE FLOTSAM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/run/*.cpp
   ${CMAKE_SOURCE_DIR}/src/body/*.cpp ${CMAKE_SOURCE_DIR}/src/impact/*.cpp)
 
+# The commit that a validation report names, taken when CMake configures (so a commit made since
+# shows only after the next configure). A generated header rather than a compile definition:
+# configure_file rewrites it only when the commit changes, and only report.cpp includes it.
+set(FLOTSAM_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FLOTSAM_GIT_DESCRIBE
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE FLOTSAM_GIT_RESULT)
+  if(FLOTSAM_GIT_RESULT EQUAL 0 AND FLOTSAM_GIT_DESCRIBE)
+    set(FLOTSAM_GIT_COMMIT "${FLOTSAM_GIT_DESCRIBE}")
+  endif()
+endif()
+configure_file(${CMAKE_SOURCE_DIR}/src/run/git_commit.hpp.in
+  ${CMAKE_BINARY_DIR}/generated/flotsam/git_commit.hpp @ONLY)
+
 add_library(flotsam_lib STATIC ${FLOTSAM_SOURCES})
 set_target_properties(flotsam_lib PROPERTIES OUTPUT_NAME flotsam)
 target_include_directories(flotsam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include
   SYSTEM PUBLIC ${BULLET_INCLUDE_DIR}
-  PRIVATE ${HDF5_INCLUDE_DIRS})
+  PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(flotsam_lib PUBLIC BT_USE_DOUBLE_PRECISION
   PRIVATE ${HDF5_DEFINITIONS} FLOTSAM_VERSION="${PROJECT_VERSION}")
 target_compile_options(flotsam_lib PRIVATE -Wall -Wextra -Wpedantic)

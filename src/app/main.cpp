@@ -11,6 +11,7 @@
 #include "flotsam/run/compare_impact.hpp"
 #include "flotsam/run/runner.hpp"
 #include "flotsam/run/simulation.hpp"
+#include "flotsam/run/validate_all.hpp"
 #include "flotsam/run/validation.hpp"
 
 namespace {
@@ -55,6 +56,21 @@ int run(const std::string& file, const std::vector<std::string>& sets, const Run
   return r.exit_code;
 }
 
+// The command line as a shell would read it back, for the validation report's header.
+std::string command_line(int argc, char** argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789-_./=:,+@%") == std::string::npos;
+    std::string quoted = "'";
+    for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += (i ? " " : "") + (plain ? arg : quoted + "'");
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,9 +98,15 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", sets, "override a scene key: KEY=VALUE");
 
   ValidateOptions vopt;
+  std::string all_dir;
   CLI::App* validate_cmd =
       app.add_subcommand("validate", "run a case at each of its resolutions; error vs run time");
-  validate_cmd->add_option("case", case_dir, "case folder (holding scene.yaml)")->required();
+  CLI::Option* case_opt =
+      validate_cmd->add_option("case", case_dir, "case folder (holding scene.yaml)");
+  validate_cmd
+      ->add_option("--all", all_dir,
+                   "every case under this folder, with a report (index.html, report.md) in -o")
+      ->excludes(case_opt);
   validate_cmd->add_option("-o,--out", out_dir, "output directory");
   validate_cmd->add_option("--set", sets, "override a scene key for every run: KEY=VALUE");
   validate_cmd->add_option("--threads", threads, "OpenMP threads");
@@ -120,7 +142,12 @@ int main(int argc, char** argv) {
     if (*validate_cmd) {
       vopt.run = opt;
       vopt.overrides = parse_overrides(sets);
-      return validate_case(case_dir, vopt);
+      if (!all_dir.empty()) return validate_all(all_dir, {vopt, command_line(argc, argv)});
+      if (case_dir.empty()) throw InputError("validate needs a CASE_DIR, or --all CASES_DIR");
+      const ValidateOutcome outcome = validate_case(case_dir, vopt);
+      if (outcome.exit_code == 3)
+        std::cerr << "flotsam: run stopped as unstable: " << outcome.message << "\n";
+      return outcome.exit_code;
     }
     if (*compare_cmd) return compare_impact(scene_file, {opt, parse_overrides(sets)});
     if (*bench_cmd) {

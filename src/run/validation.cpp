@@ -124,7 +124,8 @@ bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
   return true;
 }
 
-int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options) {
+ValidateOutcome validate_case(const std::filesystem::path& case_dir,
+                              const ValidateOptions& options) {
   const auto scene_file = case_dir / "scene.yaml";
   const Scene base = load_scene(scene_file, options.overrides);
   const ValidationSpec& v = spec_of(base);
@@ -139,7 +140,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
   csv.precision(9);
   std::map<std::string, Series> error_vs_time;
   std::vector<std::array<double, 3>> previous_front;  // of the previous resolution
-  int code = 0;
+  ValidateOutcome outcome;
   for (std::size_t level = 0; level < levels; ++level) {
     std::vector<Override> overrides = options.overrides;
     std::ostringstream dx;
@@ -153,7 +154,8 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
               << std::endl;
     const RunResult r = run_scene(scene, run);
     if (r.exit_code != 0) {
-      code = r.exit_code;
+      if (outcome.exit_code == 0) outcome.message = "dx = " + dx.str() + ": " + r.summary.message;
+      outcome.exit_code = r.exit_code;
       csv << base.name << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
           << "," << r.summary.wall_s << ",unstable,nan\n";
       continue;
@@ -189,7 +191,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
     series.push_back({metric, points, "linespoints pt 7 ps 1.5 lw 2"});
   plot_lines(options.run.out_dir / "error_vs_runtime.png", "Error against run time: " + base.name,
              "wall time [s]", "error", series, /*log_log=*/true);
-  return code;
+  return outcome;
 }
 
 }  // namespace flotsam

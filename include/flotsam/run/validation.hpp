@@ -41,7 +41,12 @@ struct ValidateOptions {
   int levels = 0;  // 0: every resolution
 };
 
-// Returns the process exit code (0, or 3 when a run stopped as unstable).
-int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options);
+struct ValidateOutcome {
+  int exit_code = 0;    // the process exit code: 0, or 3 when a run stopped as unstable
+  std::string message;  // the watchdog's diagnosis of the first unstable run ("dx = ...: ...")
+};
+
+// Throws InputError for a scene without a usable validation section or that cannot be built.
+ValidateOutcome validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options);
 
 }  // namespace flotsam
