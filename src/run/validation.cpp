@@ -127,7 +127,8 @@ bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
   return true;
 }
 
-int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& options) {
+ValidateOutcome validate_case(const std::filesystem::path& case_dir,
+                              const ValidateOptions& options) {
   const auto scene_file = case_dir / "scene.yaml";
   const Scene base = load_scene(scene_file, options.overrides);
   const ValidationSpec& v = spec_of(base);
@@ -141,7 +142,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
   csv << "case,dx,n_particles,steps,wall_s,metric,error\n";
   csv.precision(9);
   std::map<std::string, Series> error_vs_time;
-  int code = 0;
+  ValidateOutcome outcome;
   const std::vector<std::string> models =
       v.impact_models.empty() ? std::vector<std::string>{""} : v.impact_models;
   for (const std::string& model : models) {
@@ -168,7 +169,8 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
         csv.flush();
       };
       if (r.exit_code != 0) {
-        code = r.exit_code;
+        if (outcome.exit_code == 0) outcome.message = label + ", dx = " + dx.str() + ": " + r.summary.message;
+        outcome.exit_code = r.exit_code;
         row("unstable", std::nan(""));
         continue;
       }
@@ -201,7 +203,7 @@ int validate_case(const std::filesystem::path& case_dir, const ValidateOptions& 
     series.push_back({metric, points, "linespoints pt 7 ps 1.5 lw 2"});
   plot_lines(options.run.out_dir / "error_vs_runtime.png", "Error against run time: " + base.name,
              "wall time [s]", "error", series, /*log_log=*/true);
-  return code;
+  return outcome;
 }
 
 }  // namespace flotsam
