@@ -149,8 +149,9 @@ TEST_P(BadInputTest, IsExitCodeTwoWithOneClearMessage) {
   if (scene.empty()) scene = folder.write(c.name + ".yaml", c.scene).filename().string();
   std::vector<std::string> expected = c.expected;
   if (c.names_the_scene) expected.push_back(scene);  // the file at fault, as the user wrote it
-  expect_refused(run_flotsam(folder, "run " + scene + " -o out --quiet " + c.options), expected,
-                 "run");
+  const Outcome run = run_flotsam(folder, "run " + scene + " -o out --quiet " + c.options);
+  RecordProperty("message", run.err);  // --gtest_output=xml lists every message
+  expect_refused(run, expected, "run");
   expect_refused(run_flotsam(folder, "check " + scene + " " + c.options), expected, "check");
 }
 

@@ -34,6 +34,11 @@ probes:
   - {name: obstacle-2-upstream, quantity: free-surface, at: [2.945, 0.365]}
   - {name: front, quantity: front}
 output: {every: 0.1, probes_every: 0.01, bodies_every: 0.01}
+# With the paper's K the front runs at up to 2 sqrt(g H) = 3.7 m/s, Mach 0.48: where it strikes an
+# obstacle or the end wall the water-hammer density rho (1 + u/c) reaches 1.48 rho, above the
+# default bound of 1.5 rho with the SPH noise on it (a run at dx = 0.0177 m met 1.51 at 3.95 s,
+# behind obstacle 2). A blow-up still goes far beyond 1.7.
+watchdog: {max_density_ratio: 1.7}
 validation:
   dx: [0.025, 0.0176777, 0.0125]       # each sqrt(2) finer: 2.8 times the particles
   impact_models: [boundary-force, bullet]   # each resolution with each

@@ -177,6 +177,10 @@ void BoundaryForceContacts::place(int body, const BodyKinematics& kin) {
 // a few times 1/2 m u^2 (the potential of the held force from where it was set down), harmless.
 constexpr double kPumpedEnergy = 1.0;
 
+// The nearest particles of a body to a face: within this many dx_s of the smallest distance (a
+// flat face of particles lands as one, wherever rounding puts its smallest).
+constexpr double kNearest = 0.25;
+
 void BoundaryForceContacts::account(Work& w, double power, double held, double mass,
                                     const std::string& pair) {
   w.done += 0.5 * (w.last_power + power) * dt_;
@@ -222,8 +226,9 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
   struct InReach {
     int face;
     double r_min = std::numeric_limits<double>::infinity(), weights = 0.0, approach = 0.0;
-    Vec3 sum_force = Vec3::Zero(), sum_moment = Vec3::Zero();  // of weight-times-normal, unscaled
+    Vec3 sum_force = Vec3::Zero();     // of weight-times-normal, unscaled
     Vec3 sum_position = Vec3::Zero();  // of the particles in reach (the patch's centre)
+    Vec3 nearest = Vec3::Zero();       // the mean of the nearest particles (the force's point)
     int count = 0;
   };
   std::vector<InReach> touched;
@@ -248,9 +253,7 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
       ++faces_seen[j];
       in.r_min = std::min(in.r_min, r);
       in.weights += w;
-      in.approach = std::max(in.approach, -now[j].u.dot(face.normal));
       in.sum_force += w * face.normal;
-      in.sum_moment += (now[j].x - kin.centre).cross(w * face.normal);
       in.sum_position += now[j].x;
       ++in.count;
     }
@@ -259,7 +262,26 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
       face_work_[body * nf + f] = Work{};
       continue;
     }
-    held = std::max(held, in.approach);  // eq. (16): the largest approach speed since it began
+    // The nearest particles (within kNearest dx_s of the smallest distance): where the force acts.
+    int nearest_count = 0;
+    Vec3 nearest_u = Vec3::Zero();
+    for (std::size_t j = 0; j < now.size(); ++j) {
+      const double r = (now[j].x - face.point).dot(face.normal);
+      if (!(r > 0.0 && r <= in.r_min + kNearest * dx_s_) || !face.covers(now[j].x)) continue;
+      in.nearest += now[j].x;
+      nearest_u += now[j].u;
+      ++nearest_count;
+    }
+    in.nearest /= nearest_count;
+    // eq. (16): the largest approach speed since the approach began. The contact starts with the
+    // approach of the nearest particles (a plate's edge as it swings down, a body's face as it
+    // lands); afterwards only the centre of mass's approach may raise it. The force turns a body
+    // that strikes with a corner, and if that turning raised u_perp the contact would pump: with
+    // the fastest particle's speed (or the patch's mean velocity), the dam break's cube striking
+    // obstacle 2 at 1.5 m/s gave back more than its approach energy within 0.03 s.
+    const double centre_approach = -kin.velocity.dot(face.normal);
+    held = held > 0.0 ? std::max(held, centre_approach)
+                      : std::max(centre_approach, -(nearest_u / nearest_count).dot(face.normal));
     in.approach = held;
     touched.push_back(in);
   }
@@ -279,11 +301,18 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
     add_normal_reaction(s.mass, kin, face.normal, patch, others, load);
     const double u = in.approach;
     if (u <= 0.0) continue;  // never approached (a body set down at rest): no impact
-    // eq. (17) for a frontier: the pair of the body's whole mass at the smallest distance.
+    // eq. (17) for a frontier: the pair of the body's whole mass at the smallest distance. The
+    // force is a function of that distance alone, so it acts where that distance is measured:
+    // at the nearest particles (a face of them when the body lands flat, its corner when it
+    // strikes with one); the moments of eq. (18)'s sum over every particle in reach are not
+    // those of the distance's potential. Measured on the dam break's cube (0.054 m, dx_s =
+    // 0.0075 m) thrown dry at a floor at 1.5 m/s, tilted 10, 20 and 35 deg: energy change +10,
+    // -0.5 and +8.5 % this way, -30, -40 and -21 % with the sum's moments and the fastest
+    // particle's u_perp.
     const double alpha =
         s.mass * monaghan_gamma(in.r_min / h_) / in.r_min / in.weights / seen_most;
     const Vec3 force = alpha * 2.0 * u * u * in.sum_force;
-    const Vec3 moment = alpha * 2.0 * u * u * in.sum_moment;
+    const Vec3 moment = (in.nearest - kin.centre).cross(force);
     load.force += force;
     load.moment += moment;
     const int frontier = faces_[in.face].frontier;

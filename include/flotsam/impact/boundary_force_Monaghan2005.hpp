@@ -27,6 +27,14 @@
 // against it. The price: the normal load no longer acts in the 2h band, so a body that comes to
 // rest does so anywhere between touching and 2h from the face.
 //
+// Where it is not elastic: a body striking a face near the face's edge. Only particles whose foot
+// falls on the face feel it (eq. 18), so as the body slides or turns past the edge the force
+// appears or vanishes at a finite distance and the impact gains or loses energy: the dam break's
+// cube, striking the edge of obstacle 2 at 1.5 m/s, leaves spinning at 63 rad/s with about 75 %
+// more kinetic energy than it came with. The impact velocity is the approach of the nearest
+// particles when the contact begins, raised afterwards only by the centre of mass's approach, and
+// the force acts at the nearest particles (the .cpp says why and what it changed).
+//
 // Where it still fails, and how that is caught: two bodies pressed together (a resting stack)
 // have no such reaction. The work of each contact is integrated over the contact; once it exceeds
 // the approach energy (1/2 mu u_perp^2, and at least that of a fall through dx_s/2), the run stops
