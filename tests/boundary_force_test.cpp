@@ -147,7 +147,7 @@ TEST(BoundaryForce, NormalReactionCancelsOnlyWhatPressesABodyIntoAFace) {
       lift{{Vec3(0.0, 0.0, 1.0), Vec3::Zero()}};
   contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &weight);
   EXPECT_NEAR(loads[0].force.z(), mass * g, 1e-12);
-  EXPECT_EQ(loads[0].force.x(), 0.0);  // frictionless: the sideways push is the body's
+  EXPECT_EQ(loads[0].force.x(), 0.0);               // frictionless: the sideways push is the body's
   EXPECT_NEAR(loads[0].moment.norm(), 0.0, 1e-12);  // under the centre of a flat body
   contacts.evaluate({moving(setup.bodies[0].centre, Vec3::Zero())}, loads, 1e-4, &lift);
   EXPECT_EQ(loads[0].force, Vec3::Zero());

@@ -88,8 +88,12 @@ BoundaryForceContacts::BoundaryForceContacts(const BodySetup& setup, const WallG
                                              double h, double dx_s, int dim,
                                              std::vector<std::string> frontier_names,
                                              double friction, double gravity)
-    : faces_(contact_faces(walls)), h_(h), dx_s_(dx_s), friction_(friction),
-      unpumped_energy_per_kg_(0.5 * gravity * dx_s), dim_(dim),
+    : faces_(contact_faces(walls)),
+      h_(h),
+      dx_s_(dx_s),
+      friction_(friction),
+      unpumped_energy_per_kg_(0.5 * gravity * dx_s),
+      dim_(dim),
       frontier_names_(std::move(frontier_names)) {
   const BodyParticleModel& pm = setup.particles;
   for (const BodyModel& b : setup.bodies) {

@@ -230,9 +230,7 @@ WatchdogSpec read_watchdog(const Field& f) {
   return spec;
 }
 
-int read_axis(const Field& f) {
-  return f.word<int>({{"x", 0}, {"y", 1}, {"z", 2}});
-}
+int read_axis(const Field& f) { return f.word<int>({{"x", 0}, {"y", 1}, {"z", 2}}); }
 
 BodyEventSpec read_body_event(const Field& f, const std::vector<FrontierSpec>& frontiers) {
   f.expect_map({"name", "when", "axis", "distance", "value", "frontier"});
@@ -240,23 +238,24 @@ BodyEventSpec read_body_event(const Field& f, const std::vector<FrontierSpec>& f
   e.where = f.where();
   if (!f["name"].exists()) f.fail("a validation event needs a name, e.g. starts-moving");
   e.name = f["name"].text();
-  if (!f["when"].exists()) f.fail("validation event '" + e.name + "' needs 'when': moves, reaches, crosses or turns-back");
+  const std::string event = "validation event '" + e.name + "'";
+  if (!f["when"].exists()) f.fail(event + " needs 'when': moves, reaches, crosses or turns-back");
   e.when = f["when"].word<BodyEventKind>({{"moves", BodyEventKind::Moves},
                                           {"reaches", BodyEventKind::Reaches},
                                           {"crosses", BodyEventKind::Crosses},
                                           {"turns-back", BodyEventKind::TurnsBack}});
   if (f["axis"].exists()) e.axis = read_axis(f["axis"]);
   const bool needs_axis = e.when == BodyEventKind::Crosses || e.when == BodyEventKind::TurnsBack;
-  if (needs_axis && e.axis < 0) f.fail("validation event '" + e.name + "' needs an axis (x, y or z)");
+  if (needs_axis && e.axis < 0) f.fail(event + " needs an axis (x, y or z)");
   if (e.when == BodyEventKind::Crosses) {
-    if (!f["value"].exists()) f.fail("validation event '" + e.name + "' needs the 'value' it crosses");
+    if (!f["value"].exists()) f.fail(event + " needs the 'value' it crosses");
     e.value = f["value"].number();
   } else {
-    if (!f["distance"].exists()) f.fail("validation event '" + e.name + "' needs a 'distance' [m]");
+    if (!f["distance"].exists()) f.fail(event + " needs a 'distance' [m]");
     e.distance = f["distance"].positive();
   }
   if (e.when == BodyEventKind::Reaches) {
-    if (!f["frontier"].exists()) f.fail("validation event '" + e.name + "' needs the 'frontier' it reaches");
+    if (!f["frontier"].exists()) f.fail(event + " needs the 'frontier' it reaches");
     e.frontier = f["frontier"].text();
     const bool known = std::any_of(frontiers.begin(), frontiers.end(),
                                    [&](const FrontierSpec& s) { return s.name == e.frontier; });
@@ -328,7 +327,8 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
   scene.output = read_output(root["output"]);
   check_output_intervals(root["output"], scene.output, scene.time);
   scene.watchdog = read_watchdog(root["watchdog"]);
-  if (root["validation"].exists()) scene.validation = read_validation(root["validation"], ctx, scene.frontiers);
+  if (root["validation"].exists())
+    scene.validation = read_validation(root["validation"], ctx, scene.frontiers);
   return scene;
 }
 

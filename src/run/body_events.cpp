@@ -60,11 +60,13 @@ WallGeometry frontier_faces(const Scene& scene, const WallGeometry& all, const s
 }
 
 // The smallest distance of the body's mesh vertices (placed at row k) to `walls`.
-double gap(const BodyModel& body, const BodyTrack& track, std::size_t k, const WallGeometry& walls) {
+double gap(const BodyModel& body, const BodyTrack& track, std::size_t k,
+           const WallGeometry& walls) {
   const Mat3 turn = track.q[k].toRotationMatrix();
   double nearest = std::numeric_limits<double>::infinity();
   for (const Vec3& v : body.mesh.vertices)
-    nearest = std::min(nearest, nearest_wall(walls, track.x[k] + turn * (v - body.centre)).distance);
+    nearest =
+        std::min(nearest, nearest_wall(walls, track.x[k] + turn * (v - body.centre)).distance);
   return nearest;
 }
 
@@ -153,14 +155,14 @@ std::vector<MetricValue> body_events_metric(const Scene& scene, const std::files
     sum += error * error;
     ++found;
   }
-  out.push_back({"events-missed", static_cast<double>(missed)});
-  out.push_back({"events-rms-s", found ? std::sqrt(sum / found)
-                                       : std::numeric_limits<double>::quiet_NaN()});
+  out.push_back({"events-missed", static_cast<double>(missed), false});
+  out.push_back(
+      {"events-rms-s", found ? std::sqrt(sum / found) : std::numeric_limits<double>::quiet_NaN()});
   const WallGeometry walls = build_all_wall_geometry(scene);
   const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
   const ImpactReport impacts = analyse_impacts(read_body_tracks(dir / "bodies.csv"), setup, walls,
                                                scene.dimensions, /*dry=*/false);
-  out.push_back({"penetration-over-body-dx", impacts.largest_penetration / scene.body_dx()});
+  out.push_back({"penetration-over-body-dx", impacts.largest_penetration / scene.body_dx(), false});
   return out;
 }
 
@@ -201,10 +203,12 @@ bool plot_body_events(const Scene& scene, const std::filesystem::path& dir) {
   std::vector<PlotSeries> levels;
   for (const ProbeSpec& p : scene.probes)
     if (p.quantity == ProbeQuantity::FreeSurface)
-      levels.push_back({p.name, read_probe(dir / "probes.csv", "free-surface", p.name), "lines lw 2"});
+      levels.push_back(
+          {p.name, read_probe(dir / "probes.csv", "free-surface", p.name), "lines lw 2"});
   if (!levels.empty())
     drawn = plot_lines(dir / "free-surface.png", scene.name + ": free-surface levels", "t [s]",
-                       "z [m]", levels) && drawn;
+                       "z [m]", levels) &&
+            drawn;
   return drawn;
 }
 

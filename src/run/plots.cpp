@@ -36,10 +36,14 @@ bool plot_lines(const std::filesystem::path& png, const std::string& title,
   }
   const std::filesystem::path script = png.parent_path() / (png.stem().string() + ".gp");
   std::ofstream g(script);
-  g << "set terminal pngcairo size 900,600 noenhanced\n"
+  const bool key_beside = series.size() > 6;
+  g << "set terminal pngcairo size " << (key_beside ? "1300" : "900") << ",600 noenhanced\n"
     << "set output " << quoted(png.string()) << "\n"
     << "set title " << quoted(title) << "\nset xlabel " << quoted(xlabel) << "\nset ylabel "
-    << quoted(ylabel) << "\nset grid\nset key left top\n";
+    << quoted(ylabel) << "\nset grid\n";
+  // Many curves (a case scored on several metrics, each with two impact models) would hide the
+  // data behind their legend: it goes beside the plot then.
+  g << (key_beside ? "set key outside right top\n" : "set key left top\n");
   if (log_log) g << "set logscale xy\n";
   g << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i)

@@ -183,9 +183,9 @@ void Simulation::build_bodies() {
   if (scene.impact.model == ImpactModel::BoundaryForce) {
     std::vector<std::string> frontier_names;
     for (const FrontierSpec& f : scene.frontiers) frontier_names.push_back(f.name);
-    auto model = std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(),
-                                                         k.dim, frontier_names,
-                                                         scene.impact.friction, k.g.norm());
+    auto model =
+        std::make_unique<BoundaryForceContacts>(setup, all_walls, k.h, scene.body_dx(), k.dim,
+                                                frontier_names, scene.impact.friction, k.g.norm());
     if (model->any_pair()) state_.contacts = std::move(model);
   }
   state_.body_loads.assign(setup.bodies.size(), BodyLoad{});

@@ -164,19 +164,21 @@ ValidateOutcome validate_case(const std::filesystem::path& case_dir,
                 << std::endl;
       const RunResult r = run_scene(scene, run);
       auto row = [&](const std::string& metric, double error) {
-        csv << label << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps
-            << "," << r.summary.wall_s << "," << metric << "," << error << "\n";
+        csv << label << "," << dx.str() << "," << r.summary.n_fluid << "," << r.summary.steps << ","
+            << r.summary.wall_s << "," << metric << "," << error << "\n";
         csv.flush();
       };
       if (r.exit_code != 0) {
-        if (outcome.exit_code == 0) outcome.message = label + ", dx = " + dx.str() + ": " + r.summary.message;
+        if (outcome.exit_code == 0)
+          outcome.message = label + ", dx = " + dx.str() + ": " + r.summary.message;
         outcome.exit_code = r.exit_code;
         row("unstable", std::nan(""));
         continue;
       }
       for (const MetricValue& m : evaluate_metric(scene, run.out_dir)) {
         row(m.metric, m.error);
-        if (std::isfinite(m.error)) error_vs_time[m.metric + suffix].emplace_back(r.summary.wall_s, m.error);
+        if (m.on_error_plot && std::isfinite(m.error))
+          error_vs_time[m.metric + suffix].emplace_back(r.summary.wall_s, m.error);
         std::cerr << "  " << m.metric << " = " << m.error << " (wall " << r.summary.wall_s << " s)"
                   << std::endl;
       }

@@ -38,7 +38,8 @@
 // Where it still fails, and how that is caught: two bodies pressed together (a resting stack)
 // have no such reaction. The work of each contact is integrated over the contact; once it exceeds
 // the approach energy (1/2 mu u_perp^2, and at least that of a fall through dx_s/2), the run stops
-// (UnstableRun) naming the pair, instead of ejecting the bodies silently. Stacks need impact.model: bullet.
+// (UnstableRun) naming the pair, instead of ejecting the bodies silently. Stacks need impact.model:
+// bullet.
 //
 // Cost: a body pair or a body-face pair is searched only when their bounding boxes come within 2h
 // (the set-up bounds of a body carried by its pose); a scene where nothing comes near pays a few

@@ -32,7 +32,8 @@ std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesyst
 // then "events-missed" (how many), "events-rms-s" over the events found, and
 // "penetration-over-body-dx": the deepest a vertex of the body's mesh went into a frontier,
 // over the body-particle spacing dx_s.
-std::vector<MetricValue> body_events_metric(const Scene& scene, const std::filesystem::path& run_dir);
+std::vector<MetricValue> body_events_metric(const Scene& scene,
+                                            const std::filesystem::path& run_dir);
 
 // Writes run_dir/events.csv (event,reference_s,run_s,error_s) and draws the body's trajectory
 // (x, y, z against t, the reference's event times marked) into run_dir/<body>-trajectory.png and

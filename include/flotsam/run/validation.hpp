@@ -29,6 +29,7 @@ namespace flotsam {
 struct MetricValue {
   std::string metric;
   double error;
+  bool on_error_plot = true;  // false for counts and checks that are no error against the reference
 };
 
 // Reads a finished run's outputs in run_dir and scores them; InputError when the scene has no
