@@ -24,23 +24,8 @@ Vec3 into_fluid(const Vec3& outward, FluidSide side) {
   return side == FluidSide::Inside ? Vec3(-outward) : outward;
 }
 
-TriangleMesh frontier_mesh(const FrontierSpec& frontier) {
-  if (frontier.mesh) {
-    TriangleMesh mesh;
-    try {
-      mesh = import_checked_mesh(*frontier.mesh, frontier.where, /*allow_open=*/true);
-    } catch (const InputError& e) {  // the key names the list item; a user knows the name
-      throw InputError(frontier.where, "frontier '" + frontier.name + "': " + e.detail());
-    }
-    place_mesh(mesh, frontier.scale, frontier.orientation, frontier.position);
-    return mesh;
-  }
-  if (frontier.box) return box_mesh(*frontier.box, frontier.open_top);
-  throw InputError(frontier.where, "frontier '" + frontier.name + "' has neither a mesh nor a box");
-}
-
 void add_triangles(const FrontierSpec& frontier, int index, std::vector<WallFace>& faces) {
-  const TriangleMesh mesh = frontier_mesh(frontier);
+  const TriangleMesh mesh = frontier_surface(frontier);
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
     if (mesh.area(t) == 0.0) continue;  // no normal (a flat box, for one)
     const Vec3 normal = into_fluid(mesh.normal(t), frontier.side);
@@ -52,7 +37,7 @@ void add_triangles(const FrontierSpec& frontier, int index, std::vector<WallFace
 void add_segments(const FrontierSpec& frontier, int index, std::vector<WallFace>& faces) {
   const std::vector<Segment> segments = (frontier.box && !frontier.mesh)
                                             ? box_outline(*frontier.box, frontier.open_top)
-                                            : cross_section_y0(frontier_mesh(frontier));
+                                            : cross_section_y0(frontier_surface(frontier));
   for (const Segment& s : segments) {
     if (s.a == s.b) continue;  // a flat box side
     faces.push_back({s.a, s.b, s.b, into_fluid(s.normal, frontier.side), index});
@@ -77,6 +62,21 @@ Vec3 closest_point_on_face(const WallFace& face, const Vec3& p, int dim) {
 }
 
 }  // namespace
+
+TriangleMesh frontier_surface(const FrontierSpec& frontier) {
+  if (frontier.mesh) {
+    TriangleMesh mesh;
+    try {
+      mesh = import_checked_mesh(*frontier.mesh, frontier.where, /*allow_open=*/true);
+    } catch (const InputError& e) {  // the key names the list item; a user knows the name
+      throw InputError(frontier.where, "frontier '" + frontier.name + "': " + e.detail());
+    }
+    place_mesh(mesh, frontier.scale, frontier.orientation, frontier.position);
+    return mesh;
+  }
+  if (frontier.box) return box_mesh(*frontier.box, frontier.open_top);
+  throw InputError(frontier.where, "frontier '" + frontier.name + "' has neither a mesh nor a box");
+}
 
 Box WallGeometry::bounds() const {
   Box box;

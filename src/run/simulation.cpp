@@ -352,6 +352,12 @@ void Simulation::build_frontiers() {
                      "a frontier (a tank) or a 'domain: {min, max}' box");
   }
   model_.floor_z = bounds ? bounds->min.z() : model_.domain.min.z();
+  if (!scene.fluid_blocks.empty()) model_.openings = frontier_openings(scene, model_.setup_notes);
+  for (const FrontierOpening& o : model_.openings)
+    model_.setup_notes.push_back("frontier '" + scene.frontiers[o.frontier].name +
+                                 "' is open (its rim's plane passes " + point_text(o.point) +
+                                 ", facing " + point_text(o.normal) +
+                                 "): fluid thrown over the rim leaves the run");
   check_grid_fits(scene, model_.domain, 2.0 * model_.k.h);
   state_.grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
   state_.solid_grid = NeighbourGrid(model_.domain, 2.0 * model_.k.h, dim);
@@ -621,6 +627,7 @@ void Simulation::step() {
     state_.t = t;
   }
   state_.t += dt;
+  remove_fluid_that_left();  // after the drift, before the sort would find them out of the domain
   sort_particles();
   {
     StageTimer timer{state_.stage_seconds, "integrate"};
@@ -629,8 +636,9 @@ void Simulation::step() {
   evaluate_rates();
   {
     StageTimer timer{state_.stage_seconds, "integrate"};
-#pragma omp parallel for schedule(static) if (n > 8192)
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t still_in = f.size();
+#pragma omp parallel for schedule(static) if (still_in > 8192)
+    for (std::size_t i = 0; i < still_in; ++i) {
       f.vx[i] += half * f.ax[i], f.vy[i] += half * f.ay[i], f.vz[i] += half * f.az[i];
       f.rho[i] += half * f.drho[i];
     }
@@ -640,6 +648,33 @@ void Simulation::step() {
   ++state_.steps;
   StageTimer timer{state_.stage_seconds, "watchdog"};
   check_state();
+}
+
+// Fluid over the rim of an open frontier has left the flume, and fluid thrown out of the domain
+// beyond an opening has left it: it is taken out (its arrays shortened; outputs and checkpoints
+// hold the particles still in), not stopped for as a particle through a wall.
+void Simulation::remove_fluid_that_left() {
+  if (model_.openings.empty()) return;
+  FluidParticles& f = state_.fluid;
+  const std::size_t n = f.size();
+  std::vector<std::uint32_t>& keep = state_.order;
+  keep.clear();
+  const Box& d = model_.domain;
+  const bool plane = model_.k.dim == 2;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 p = f.position(i);
+    const bool in_domain = p.x() >= d.min.x() && p.x() <= d.max.x() && p.z() >= d.min.z() &&
+                           p.z() <= d.max.z() &&
+                           (plane || (p.y() >= d.min.y() && p.y() <= d.max.y()));
+    const bool left = std::any_of(
+        model_.openings.begin(), model_.openings.end(),
+        [&](const FrontierOpening& o) { return o.left_through(p) || (!in_domain && o.beyond(p)); });
+    if (!left) keep.push_back(static_cast<std::uint32_t>(i));
+  }
+  if (keep.size() == n) return;
+  state_.fluid_left += static_cast<long>(n - keep.size());
+  f.permute(keep, state_.scratch, state_.scratch_id);
+  for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(keep.size());
 }
 
 // Bullet's contact impulses act within single steps, which output rows rarely fall on: what

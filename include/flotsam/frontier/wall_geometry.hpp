@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "flotsam/core/types.hpp"
+#include "flotsam/geometry/triangle_mesh.hpp"
 #include "flotsam/io/scene.hpp"
 
 namespace flotsam {
@@ -34,6 +35,10 @@ struct WallDistance {
 // placement); an open mesh's winding is taken as outward (right-hand rule) and must be
 // consistent. 2D: boxes give their x-z rectangle, meshes their cross-section at y = 0.
 WallGeometry build_wall_geometry(const Scene& scene, FrontierKind kind);
+
+// One frontier's surface, placed, in world coordinates, as its file winds it (a box: outward).
+// InputError naming the frontier when its mesh cannot be read.
+TriangleMesh frontier_surface(const FrontierSpec& frontier);
 
 // Every frontier of the scene, of both kinds, as one list (semi-analytic faces first): what bodies
 // may touch or overlap.

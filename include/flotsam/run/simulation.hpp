@@ -38,6 +38,7 @@
 #include "flotsam/body/body_setup.hpp"
 #include "flotsam/body/free_slip_Adami2012.hpp"
 #include "flotsam/body/rigid_world.hpp"
+#include "flotsam/frontier/openings.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/impact/boundary_force_Monaghan2005.hpp"
@@ -59,6 +60,7 @@ struct Model {
   WallGeometry semi_analytic_walls;         // faces of the `kind: semi-analytic` frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
   WallGeometry all_walls;                   // every frontier's faces (bodies' overlaps, contacts)
+  std::vector<FrontierOpening> openings;    // where the fluid may leave (open frontiers' rims)
   BodySetup bodies;                         // rigid bodies and their body particles (may be none)
   double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
   bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
@@ -90,6 +92,7 @@ struct State {
   std::unique_ptr<BoundaryForceContacts> contacts;
   std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
+  long fluid_left = 0;                          // fluid particles taken out through openings
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
@@ -133,6 +136,7 @@ class Simulation {
   void predict(double half_dt);
   void evaluate_rates();
   void check_state() const;
+  void remove_fluid_that_left();
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
   void evaluate_contacts();
