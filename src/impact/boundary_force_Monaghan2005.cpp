@@ -233,7 +233,8 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
     Vec3 sum_force = Vec3::Zero();     // of weight-times-normal, unscaled
     Vec3 sum_position = Vec3::Zero();  // of the particles in reach (the patch's centre)
     Vec3 nearest = Vec3::Zero();       // the mean of the nearest particles (the force's point)
-    int count = 0;
+    double spread = 0.0;               // the farthest in-plane distance from the patch's centre
+    std::vector<int> members;          // the particles in reach
   };
   std::vector<InReach> touched;
   std::vector<int> faces_seen;  // per particle, when some face is in reach
@@ -259,14 +260,22 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
       in.weights += w;
       in.sum_force += w * face.normal;
       in.sum_position += now[j].x;
-      ++in.count;
+      in.members.push_back(static_cast<int>(j));
     }
     if (in.weights == 0.0) {
       held = 0.0;
       face_work_[body * nf + f] = Work{};
       continue;
     }
-    // The nearest particles (within kNearest dx_s of the smallest distance): where the force acts.
+    // How far the patch spreads in the face's plane (where the reaction may act).
+    const Vec3 centre = in.sum_position / static_cast<double>(in.members.size());
+    for (int j : in.members) {
+      const Vec3 d = now[j].x - centre;
+      in.spread = std::max(in.spread, (d - d.dot(face.normal) * face.normal).norm());
+    }
+    // The nearest particles (within kNearest dx_s of the smallest distance): where the force
+    // acts. Searched over all the body's particles, not only those in reach: when r_min is
+    // within kNearest dx_s of 2h this takes in particles just beyond reach too.
     int nearest_count = 0;
     Vec3 nearest_u = Vec3::Zero();
     for (std::size_t j = 0; j < now.size(); ++j) {
@@ -295,13 +304,7 @@ void BoundaryForceContacts::body_and_faces(int body, const BodyKinematics& kin,
   for (const InReach& in : touched) {
     ++pairs_in_reach_;
     const ContactFace& face = faces_[in.face];
-    Patch patch{in.sum_position / in.count, 0.0};
-    for (const Particle& p : now_[body]) {
-      const double r = (p.x - face.point).dot(face.normal);
-      if (!(r > 0.0 && r <= reach) || !face.covers(p.x)) continue;
-      const Vec3 d = p.x - patch.centre;
-      patch.radius = std::max(patch.radius, (d - d.dot(face.normal) * face.normal).norm());
-    }
+    const Patch patch{in.sum_position / static_cast<double>(in.members.size()), in.spread};
     add_normal_reaction(s.mass, kin, face.normal, patch, others, load);
     const double u = in.approach;
     if (u <= 0.0) continue;  // never approached (a body set down at rest): no impact
