@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <optional>
 #include <utility>
 
@@ -12,20 +11,6 @@
 
 namespace flotsam {
 namespace {
-
-// The edges used by one triangle only: the rim of an open surface.
-std::vector<std::pair<int, int>> rim_edges(const TriangleMesh& mesh) {
-  std::map<std::pair<int, int>, int> uses;
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      if (a != b) ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  std::vector<std::pair<int, int>> rim;
-  for (const auto& [edge, count] : uses)
-    if (count == 1) rim.push_back(edge);
-  return rim;
-}
 
 // In-plane axes for a unit normal.
 void plane_axes(FrontierOpening& o) {
@@ -127,7 +112,7 @@ std::vector<FrontierOpening> frontier_openings(const Scene& scene,
     }
     if (scene.dimensions == 2) continue;  // 2D meshes: not yet
     const TriangleMesh mesh = frontier_surface(f);
-    const std::vector<std::pair<int, int>> rim = rim_edges(mesh);
+    const std::vector<std::pair<int, int>> rim = open_edges(mesh);
     if (rim.empty()) continue;
     if (auto o = open_mesh(f, i, mesh, rim, notes)) out.push_back(std::move(*o));
   }

@@ -284,7 +284,10 @@ std::vector<int> weld_points(std::vector<Vec3>& points, double tolerance) {
   return index_of;
 }
 
-MeshCheck check_mesh(const TriangleMesh& mesh) {
+namespace {
+
+// How often each undirected edge is run, in each direction, by the triangles.
+std::unordered_map<std::uint64_t, EdgeUse> edge_uses(const TriangleMesh& mesh) {
   std::unordered_map<std::uint64_t, EdgeUse> edges;
   edges.reserve(mesh.triangles.size() * 3 / 2 + 1);
   for (const Eigen::Vector3i& tri : mesh.triangles) {
@@ -295,6 +298,24 @@ MeshCheck check_mesh(const TriangleMesh& mesh) {
       (i < j ? use.forward : use.backward) += 1;
     }
   }
+  return edges;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> open_edges(const TriangleMesh& mesh) {
+  std::vector<std::uint64_t> keys;
+  for (const auto& [key, use] : edge_uses(mesh))
+    if (use.forward + use.backward == 1) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());  // a fixed order, whatever the hash map's
+  std::vector<std::pair<int, int>> out;
+  for (std::uint64_t key : keys)
+    out.emplace_back(static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu));
+  return out;
+}
+
+MeshCheck check_mesh(const TriangleMesh& mesh) {
+  const std::unordered_map<std::uint64_t, EdgeUse> edges = edge_uses(mesh);
   MeshCheck check;
   for (const auto& [key, use] : edges) {
     const int count = use.forward + use.backward;

@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flotsam/core/types.hpp"
@@ -36,6 +37,10 @@ struct MeshCheck {
 };
 
 MeshCheck check_mesh(const TriangleMesh& mesh);
+
+// The edges used by one triangle only (an open surface's rim), as (smaller, larger) vertex
+// indices, in increasing order.
+std::vector<std::pair<int, int>> open_edges(const TriangleMesh& mesh);
 
 // Joins points closer than `tolerance` (> 0; per coordinate), keeping the first of each group,
 // in place. Returns, for every original point, its index among the joined ones. (Mesh import
