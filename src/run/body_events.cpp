@@ -106,22 +106,31 @@ std::size_t find_event(const BodyEventSpec& e, const BodyTrack& track, std::size
   return n;
 }
 
-}  // namespace
+// What the events are found in, read once: the run's tracks, and the scene's frontiers and bodies
+// (the meshes whose vertices are placed along the track).
+struct LoadedRun {
+  std::vector<BodyTrack> tracks;
+  WallGeometry walls;
+  BodySetup setup;
+};
 
-std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesystem::path& dir) {
+LoadedRun load_run(const Scene& scene, const std::filesystem::path& dir) {
+  LoadedRun run{read_body_tracks(dir / "bodies.csv"), build_all_wall_geometry(scene), {}};
+  run.setup = build_bodies(scene, run.walls, 2.0 * scene.h());
+  return run;
+}
+
+std::vector<TimedEvent> time_events(const Scene& scene, const LoadedRun& run) {
   const ValidationSpec& v = *scene.validation;
   if (v.events.empty() || v.body.empty() || !v.reference)
     throw InputError(events_key(scene),
                      "body-events needs validation.body, validation.reference (event,time_s) and "
                      "validation.events");
   const std::map<std::string, double> reference = reference_times(*v.reference);
-  const std::vector<BodyTrack> tracks = read_body_tracks(dir / "bodies.csv");
-  const BodyTrack& track = track_of(tracks, v.body, scene);
-  const WallGeometry walls = build_all_wall_geometry(scene);
-  const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
-  const auto model = std::find_if(setup.bodies.begin(), setup.bodies.end(),
+  const BodyTrack& track = track_of(run.tracks, v.body, scene);
+  const auto model = std::find_if(run.setup.bodies.begin(), run.setup.bodies.end(),
                                   [&](const BodyModel& b) { return b.name == v.body; });
-  if (model == setup.bodies.end())
+  if (model == run.setup.bodies.end())
     throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.body"},
                      "the scene has no body '" + v.body + "'");
   std::vector<TimedEvent> out;
@@ -130,7 +139,7 @@ std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesyst
     TimedEvent timed{e.name, std::nullopt, std::nullopt};
     if (const auto r = reference.find(e.name); r != reference.end()) timed.reference_s = r->second;
     const WallGeometry target = e.when == BodyEventKind::Reaches
-                                    ? frontier_faces(scene, walls, e.frontier)
+                                    ? frontier_faces(scene, run.walls, e.frontier)
                                     : WallGeometry{};
     from = find_event(e, track, from, *model, &target);
     if (from < track.t.size()) timed.run_s = track.t[from];
@@ -139,11 +148,18 @@ std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesyst
   return out;
 }
 
+}  // namespace
+
+std::vector<TimedEvent> time_body_events(const Scene& scene, const std::filesystem::path& dir) {
+  return time_events(scene, load_run(scene, dir));
+}
+
 std::vector<MetricValue> body_events_metric(const Scene& scene, const std::filesystem::path& dir) {
   std::vector<MetricValue> out;
   double sum = 0.0;
   int found = 0, missed = 0;
-  for (const TimedEvent& e : time_body_events(scene, dir)) {
+  const LoadedRun run = load_run(scene, dir);
+  for (const TimedEvent& e : time_events(scene, run)) {
     if (!e.reference_s) continue;
     if (!e.run_s) {
       ++missed;
@@ -158,17 +174,16 @@ std::vector<MetricValue> body_events_metric(const Scene& scene, const std::files
   out.push_back({"events-missed", static_cast<double>(missed), false});
   out.push_back(
       {"events-rms-s", found ? std::sqrt(sum / found) : std::numeric_limits<double>::quiet_NaN()});
-  const WallGeometry walls = build_all_wall_geometry(scene);
-  const BodySetup setup = build_bodies(scene, walls, 2.0 * scene.h());
-  const ImpactReport impacts = analyse_impacts(read_body_tracks(dir / "bodies.csv"), setup, walls,
-                                               scene.dimensions, /*dry=*/false);
+  const ImpactReport impacts =
+      analyse_impacts(run.tracks, run.setup, run.walls, scene.dimensions, /*dry=*/false);
   out.push_back({"penetration-over-body-dx", impacts.largest_penetration / scene.body_dx(), false});
   return out;
 }
 
 bool plot_body_events(const Scene& scene, const std::filesystem::path& dir) {
   const ValidationSpec& v = *scene.validation;
-  const std::vector<TimedEvent> events = time_body_events(scene, dir);
+  const LoadedRun run = load_run(scene, dir);
+  const std::vector<TimedEvent> events = time_events(scene, run);
   std::ofstream csv(dir / "events.csv");
   csv.precision(6);
   csv << "event,reference_s,run_s,error_s\n";
@@ -178,8 +193,7 @@ bool plot_body_events(const Scene& scene, const std::filesystem::path& dir) {
     if (e.reference_s && e.run_s) csv << *e.run_s - *e.reference_s;
     csv << "\n";
   }
-  const std::vector<BodyTrack> tracks = read_body_tracks(dir / "bodies.csv");
-  const BodyTrack& track = track_of(tracks, v.body, scene);
+  const BodyTrack& track = track_of(run.tracks, v.body, scene);
   Series x, y, z, marks_reference, marks_run;
   double top = 0.0;
   for (std::size_t k = 0; k < track.t.size(); ++k) {
