@@ -14,6 +14,13 @@
 namespace flotsam {
 namespace {
 
+// Whether p lies in the domain box (2D: in its x-z rectangle, whatever y).
+bool in_domain(const Box& d, const Vec3& p, int dim) {
+  const bool xz =
+      p.x() >= d.min.x() && p.x() <= d.max.x() && p.z() >= d.min.z() && p.z() <= d.max.z();
+  return xz && (dim == 2 || (p.y() >= d.min.y() && p.y() <= d.max.y()));
+}
+
 using Clock = std::chrono::steady_clock;
 
 // Adds the seconds since `start` to a stage's total.
@@ -268,10 +275,7 @@ void Simulation::check_bodies_in_domain() const {
   const Box& d = model_.domain;
   for (std::size_t b = 0; b < state_.body_kinematics.size(); ++b) {
     const Vec3& c = state_.body_kinematics[b].centre;
-    const bool inside = model_.k.dim == 2
-                            ? c.x() >= d.min.x() && c.x() <= d.max.x() && c.z() >= d.min.z() && c.z() <= d.max.z()
-                            : (c.array() >= d.min.array()).all() && (c.array() <= d.max.array()).all();
-    if (inside) continue;
+    if (in_domain(d, c, model_.k.dim)) continue;
     std::ostringstream m;
     m << "body '" << model_.bodies.bodies[b].name << "' left the domain: its centre reached "
       << point_text(c) << " at t = " << state_.t << " s (step " << state_.steps << "); the domain is "
@@ -659,16 +663,12 @@ void Simulation::remove_fluid_that_left() {
   const std::size_t n = f.size();
   std::vector<std::uint32_t>& keep = state_.order;
   keep.clear();
-  const Box& d = model_.domain;
-  const bool plane = model_.k.dim == 2;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 p = f.position(i);
-    const bool in_domain = p.x() >= d.min.x() && p.x() <= d.max.x() && p.z() >= d.min.z() &&
-                           p.z() <= d.max.z() &&
-                           (plane || (p.y() >= d.min.y() && p.y() <= d.max.y()));
+    const bool inside = in_domain(model_.domain, p, model_.k.dim);
     const bool left = std::any_of(
         model_.openings.begin(), model_.openings.end(),
-        [&](const FrontierOpening& o) { return o.left_through(p) || (!in_domain && o.beyond(p)); });
+        [&](const FrontierOpening& o) { return o.left_through(p) || (!inside && o.beyond(p)); });
     if (!left) keep.push_back(static_cast<std::uint32_t>(i));
   }
   if (keep.size() == n) return;
