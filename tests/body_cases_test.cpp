@@ -113,6 +113,15 @@ TEST(BodyCases, FloatingCubeLeavesFaceUp) {
   EXPECT_LT(metric(m, "waterline-offset"), 0.01);
 }
 
+// Yettou et al. (2006): the 25 deg wedge dropped at 5.05 m/s must follow the measured downward
+// speed within the bodies issue's 0.3 m/s rms over the data's 40 ms (the experiment's scatter
+// and Wagner's theory differ from each other by about that much). The shipped dx = 0.005 m.
+TEST(BodyCases, WedgeSlowsDownAsInTheExperiment) {
+  const fs::path dir = fresh_dir("wedge-symmetric");
+  const auto m = run_case("wedge-symmetric-2d", {}, dir);
+  EXPECT_LT(metric(m, "vz-rms"), 0.3);
+}
+
 TEST(BodyCases, BodyScenesBuildTheBodyStages) {
   const fs::path dir = fresh_dir("gate-stages");
   run_case("gate-still-water", {"resolution.dx=0.02", "time.end=0.01"}, dir);

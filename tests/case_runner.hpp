@@ -2,6 +2,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,20 +21,41 @@ namespace fs = std::filesystem;
 inline const fs::path kSource = FLOTSAM_SOURCE_DIR;
 
 // Per process: two test runs on one machine (ctest -j, a sanitizer build beside a normal one) must
-// not share output directories.
-inline fs::path scratch_dir(const std::string& name) {
-  return fs::temp_directory_path() /
-         ("flotsam-cases-" + std::to_string(getpid()) + "-" + name);
+// not share output directories. Every case test writes under this one folder.
+inline fs::path scratch_root() {
+  return fs::temp_directory_path() / ("flotsam-cases-" + std::to_string(getpid()));
 }
+
+inline fs::path scratch_dir(const std::string& name) { return scratch_root() / name; }
+
+// The case runs' outputs (up to hundreds of MB per suite run) are removed when every test of the
+// process passed, and kept, with a line saying where, for a failure to be looked into.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    if (!fs::exists(scratch_root(), ec)) return;
+    if (::testing::UnitTest::GetInstance()->Passed())
+      fs::remove_all(scratch_root(), ec);
+    else
+      std::fprintf(stderr, "the failed run's outputs are kept in %s\n",
+                   scratch_root().string().c_str());
+  }
+};
+
+inline const bool kScratchCleanupRegistered =
+    (::testing::AddGlobalTestEnvironment(new ScratchCleanup), true);
 
 inline fs::path fresh_dir(const std::string& name) {
   const fs::path d = scratch_dir(name);
   fs::remove_all(d);
+  fs::create_directories(d.parent_path());
   return d;
 }
 
 // Runs the flotsam binary; returns its exit code, with stderr captured in *err.
 inline int run_flotsam(const std::string& args, std::string* err = nullptr) {
+  fs::create_directories(scratch_root());
   const fs::path log = scratch_dir("stderr.txt");
   const std::string cmd = std::string(FLOTSAM_BINARY) + " " + args + " 2> " + log.string();
   const int status = std::system(cmd.c_str());

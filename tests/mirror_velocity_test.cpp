@@ -23,7 +23,7 @@ struct Stagnation {
   double x_c = 0.0;
 };
 
-Stagnation make_stagnation(BodyContinuity how) {
+Stagnation make_stagnation(BodyContinuity how, double gap = 0.0) {
   Stagnation c;
   FluidConstants& k = c.k;
   k.dim = 2, k.dx = 0.01, k.h = 1.3 * k.dx, k.c = 20.0;
@@ -33,7 +33,7 @@ Stagnation make_stagnation(BodyContinuity how) {
   c.x_c = 0.5 * nx * k.dx;
   for (int j = 0; j < nz; ++j)
     for (int i = 0; i < nx; ++i) {
-      const Vec3 p((i + 0.5) * k.dx, 0.0, (j + 0.5) * k.dx);
+      const Vec3 p((i + 0.5) * k.dx, 0.0, gap + (j + 0.5) * k.dx);
       c.f.push_back(p, Stagnation::K * Vec3(p.x() - c.x_c, 0.0, -p.z()), k.rho_ref, j * nx + i);
     }
   const double dxs = 0.5 * k.dx;
@@ -45,7 +45,7 @@ Stagnation make_stagnation(BodyContinuity how) {
                     /*body=*/0, /*source=*/j * 2 * nx + i);
       c.s.depth.back() = depth;
     }
-  const Box box{Vec3(0, 0, -(layers + 1) * dxs), Vec3(nx * k.dx, 0, nz * k.dx)};
+  const Box box{Vec3(0, 0, -(layers + 1) * dxs), Vec3(nx * k.dx, 0, gap + nz * k.dx)};
   c.grid = NeighbourGrid(box, 2.0 * k.h, 2);
   c.solid_grid = NeighbourGrid(box, 2.0 * k.h, 2);
   std::vector<std::uint32_t> order;
@@ -65,7 +65,8 @@ Stagnation make_stagnation(BodyContinuity how) {
 // stagnation line (away from the block's open sides).
 double near_wall_source(BodyContinuity how) {
   Stagnation c = make_stagnation(how);
-  if (how != BodyContinuity::OwnVelocity) compute_mirror_velocities(c.k, c.f, c.grid, c.s);
+  if (how != BodyContinuity::OwnVelocity)
+    compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
   RateSources sources;
   sources.solids = &c.s;
   sources.solid_grid = &c.solid_grid;
@@ -99,9 +100,52 @@ TEST(MirrorVelocity, StagnationFlowKeepsTheDensityNextToABody) {
 TEST(MirrorVelocity, SlipAlongTheSurfaceIsFree) {
   Stagnation c = make_stagnation(BodyContinuity::MirrorLinear);
   for (std::size_t i = 0; i < c.f.size(); ++i) c.f.pvx[i] = 0.3, c.f.pvz[i] = 0.0;
-  compute_mirror_velocities(c.k, c.f, c.grid, c.s);
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
   for (std::size_t j = 0; j < c.s.size(); ++j) {
     EXPECT_NEAR(c.s.gx[j], 0.3, 1e-9);
     EXPECT_NEAR(c.s.gz[j], 0.0, 1e-9);
   }
+}
+
+// Under a fluid that fills the body's side, every mirror point is in the fluid: the body
+// particles count whole (the fill is the lattice's Shepard sum over the continuous half-space
+// value, 1 within the few per cent of the lattice sums; away from the block's open sides).
+TEST(MirrorVelocity, BodyParticlesUnderTheFluidCountWhole) {
+  Stagnation c = make_stagnation(BodyContinuity::MirrorLinear);
+  c.k.body_mirror_fill = true;
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
+  int checked = 0;
+  for (std::size_t j = 0; j < c.s.size(); ++j) {
+    if (std::abs(c.s.x[j] - c.x_c) > 0.25 * 24 * c.k.dx) continue;
+    EXPECT_GT(c.s.mirror_fill[j], 0.95) << "body particle at depth " << c.s.depth[j];
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+// A body approaching water across an air gap: its ghosts stand for the air at their mirror
+// points, so the fluid must not be compressed before the body reaches it. With the fluid's
+// lowest particles 1.5 h above the surface (their supports reach the body's first layers), a
+// body rising at 5 m/s gave them drho/dt of order rho V / h when every body particle counted
+// as water; with the fill, only the mirror points that the fluid's own supports reach count.
+TEST(MirrorVelocity, ABodyAcrossAnAirGapDoesNotCompressTheFluid) {
+  Stagnation c = make_stagnation(BodyContinuity::MirrorLinear, 1.5 * 1.3 * 0.01 - 0.005);
+  for (std::size_t i = 0; i < c.f.size(); ++i) c.f.pvx[i] = 0.0, c.f.pvz[i] = 0.0;
+  for (std::size_t j = 0; j < c.s.size(); ++j) c.s.vz[j] = 5.0;
+  c.k.body_mirror_fill = true;
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
+  RateSources sources;
+  sources.solids = &c.s;
+  sources.solid_grid = &c.solid_grid;
+  compute_fluid_rates(c.k, c.f, c.grid, sources);
+  double with_fill = 0.0;
+  for (std::size_t i = 0; i < c.f.size(); ++i) with_fill = std::max(with_fill, c.f.drho[i]);
+  std::fill(c.s.mirror_fill.begin(), c.s.mirror_fill.end(), 1.0);
+  compute_fluid_rates(c.k, c.f, c.grid, sources);
+  double as_water = 0.0;
+  for (std::size_t i = 0; i < c.f.size(); ++i) as_water = std::max(as_water, c.f.drho[i]);
+  std::printf("largest drho/dt: %.1f with the fill, %.1f counting every ghost as water\n",
+              with_fill, as_water);
+  EXPECT_GT(as_water, 0.0);
+  EXPECT_LT(with_fill, 0.1 * as_water);
 }

@@ -5,7 +5,8 @@
 name: wedge-symmetric-2d
 dimensions: 2
 gravity: [0, 0, -9.81]
-fluid: {density: 1000, sound_speed: 60.0, artificial_viscosity: 0.05, density_diffusion: 0.1}
+fluid: {density: 1000, sound_speed: 60.0, artificial_viscosity: 0.05, density_diffusion: 0.1,
+        body_mirror_fill: true}   # no ghosts in the air the keel crosses: README.md
 resolution: {dx: 0.005, h_over_dx: 1.3, body_dx_ratio: 2}
 time: {end: 0.04, cfl: 0.1}
 frontiers:

@@ -32,7 +32,8 @@ struct Context {
 
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
-                "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity"});
+                "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity",
+                "body_mirror_fill"});
   FluidSpec spec;
   spec.density = f["density"].positive_or(spec.density);
   const Field bulk = f["bulk_modulus"], sound = f["sound_speed"];
@@ -57,6 +58,12 @@ FluidSpec read_fluid(const Field& f) {
         {{"mirrored-flow", BodyContinuityKind::MirroredFlow},
          {"mirrored-flow-shepard", BodyContinuityKind::MirroredFlowShepard},
          {"own-velocity", BodyContinuityKind::OwnVelocity}});
+  if (const Field fill = f["body_mirror_fill"]; fill.exists()) {
+    spec.body_mirror_fill = fill.boolean();
+    if (spec.body_mirror_fill && spec.body_continuity == BodyContinuityKind::OwnVelocity)
+      fill.fail("body_mirror_fill weights the mirrored flow's ghosts; it needs body_continuity "
+                "mirrored-flow or mirrored-flow-shepard, not own-velocity");
+  }
   return spec;
 }
 

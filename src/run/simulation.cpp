@@ -86,6 +86,7 @@ Simulation::Simulation(const Scene& scene) {
   k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
   state_.t = scene.time.start;
   k.body_continuity = body_continuity(scene.fluid.body_continuity);
+  k.body_mirror_fill = scene.fluid.body_mirror_fill;
 
   build_frontiers();
   build_bodies();
@@ -529,7 +530,8 @@ void Simulation::evaluate_rates() {
     StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
     if (bodies && model_.k.body_continuity != BodyContinuity::OwnVelocity)
-      compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solids);
+      compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solid_grid,
+                                model_.semi_analytic_walls, state_.solids);
   }
   {
     StageTimer timer{state_.stage_seconds, "fluid-rates"};

@@ -318,8 +318,9 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             const double fc = kernel_f<Base>(q, inv_r, sig_base);
             const double fp = kernel_f<Press>(q, inv_r, sig_press);
             const double vs = s.volume[j];
+            const double vs_fill = vs * s.mirror_fill[j];
             // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
-            const double pressure = -k.rho_ref * vs * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
+            const double pressure = -k.rho_ref * vs_fill * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
             axi += pressure * dx;
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;
@@ -330,12 +331,12 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
               const double u_dot_r = (vxi - s.gx[j]) * dx +
                                      (Dim == 3 ? (vyi - s.gy[j]) * dy : 0.0) +
                                      (vzi - s.gz[j]) * dz;
-              drho += rhoi * u_dot_r * fc * vs;
+              drho += rhoi * u_dot_r * fc * vs_fill;
             } else {
               // eq. (12): 2 rho_a [(u_s - u_a).n_s] (n_s . r_sa) F V_s, r_sa = -r_as.
               const double un = (s.vx[j] - vxi) * s.nx[j] + (s.vy[j] - vyi) * s.ny[j] +
                                 (s.vz[j] - vzi) * s.nz[j];
-              drho += 2.0 * rhoi * un * n_dot_r * fc * vs;
+              drho += 2.0 * rhoi * un * n_dot_r * fc * vs_fill;
             }
           }
         }

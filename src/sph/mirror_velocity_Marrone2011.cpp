@@ -1,17 +1,91 @@
 #include "flotsam/sph/mirror_velocity_Marrone2011.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 namespace flotsam {
 
+namespace {
+
+// The part of the kernel's mass on the near side of a plane at distance q h from its centre,
+// 1 - (the part beyond it): what the support of a point at distance q h from a flat wall holds
+// of a fluid filling its side. Tabulated once in q (in [0, 2]) by quadrature of the kernel's
+// profile across the plane.
+class HalfSpaceFill {
+ public:
+  HalfSpaceFill(KernelShape shape, int dim) : fill_(kSteps + 1) {
+    const double c = Kernel::norm(shape, dim), dz = 2.0 / kSteps;
+    // slice(z): the kernel integrated over the plane (3D) or line (2D) at distance z.
+    auto slice = [&](double z) {
+      const int m = 400;
+      double sum = 0.0;
+      if (dim == 3) {  // 2 pi int_z^2 r w(r) dr
+        const double dr = (2.0 - z) / m;
+        for (int k = 0; k < m; ++k) {
+          const double r = z + (k + 0.5) * dr;
+          sum += 2.0 * std::numbers::pi * r * Kernel::profile(shape, r) * dr;
+        }
+      } else {  // 2 int_0^sqrt(4 - z^2) w(sqrt(x^2 + z^2)) dx
+        const double xmax = std::sqrt(std::max(0.0, 4.0 - z * z)), dx = xmax / m;
+        for (int k = 0; k < m; ++k) {
+          const double x = (k + 0.5) * dx;
+          sum += 2.0 * Kernel::profile(shape, std::sqrt(x * x + z * z)) * dx;
+        }
+      }
+      return c * sum;
+    };
+    double beyond = 0.0;  // the mass beyond the plane at q = 2 - i dz
+    fill_[kSteps] = 1.0;
+    for (int i = kSteps - 1; i >= 0; --i) {
+      beyond += slice((i + 0.5) * dz) * dz;
+      fill_[i] = 1.0 - beyond;
+    }
+  }
+  double operator()(double q) const {
+    if (q >= 2.0) return 1.0;
+    const double u = std::max(0.0, q) * kSteps / 2.0;
+    const int i = static_cast<int>(u);
+    return fill_[i] + (u - i) * (fill_[i + 1] - fill_[i]);
+  }
+
+ private:
+  static constexpr int kSteps = 200;
+  std::vector<double> fill_;
+};
+
+// Whether some fluid particle lies within the support of x (only then does a body particle there
+// act on the fluid, and its fill matter).
+bool fluid_within_support(const FluidConstants& k, const FluidParticles& f,
+                          const NeighbourGrid& grid, const Vec3& x) {
+  std::array<NeighbourGrid::Range, 9> rows;
+  const double support2 = 4.0 * k.h * k.h;
+  const int nrows = grid.neighbour_rows_within(x.x(), x.y(), x.z(), 2.0 * k.h, rows);
+  for (int r = 0; r < nrows; ++r)
+    for (std::uint32_t i = rows[r].first; i < rows[r].second; ++i)
+      if ((Vec3(f.x[i], f.y[i], f.z[i]) - x).squaredNorm() < support2) return true;
+  return false;
+}
+
+}  // namespace
+
 void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
-                               const NeighbourGrid& grid, SolidParticles& s) {
+                               const NeighbourGrid& grid, const NeighbourGrid& solid_grid,
+                               const WallGeometry& walls, SolidParticles& s) {
   const Kernel w{k.base, k.dim, k.h};
   const double support2 = 4.0 * k.h * k.h, inv_h = 1.0 / k.h;
   const bool linear = k.body_continuity == BodyContinuity::MirrorLinear;
   const std::size_t n = s.size();
+  static const HalfSpaceFill fill_2d_cubic(KernelShape::CubicSpline, 2),
+      fill_3d_cubic(KernelShape::CubicSpline, 3), fill_2d_wendland(KernelShape::WendlandC2, 2),
+      fill_3d_wendland(KernelShape::WendlandC2, 3);
+  const HalfSpaceFill& half_space =
+      k.base == KernelShape::WendlandC2 ? (k.dim == 2 ? fill_2d_wendland : fill_3d_wendland)
+                                        : (k.dim == 2 ? fill_2d_cubic : fill_3d_cubic);
+  s.mirror_fill.resize(n, 1.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n; ++j) {
     if (s.kind[j] != 1) continue;
@@ -55,6 +129,28 @@ void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
         }
       }
     }
+    // Fluid reaches up to the surface, d_s from x_m: a fluid filling its side of a flat face
+    // gives x_m the Shepard sum half_space(d_s / h).
+    const double full = half_space(s.depth[j] * inv_h);
+    double filled = k.body_mirror_fill ? shepard : full;
+    if (filled < full && fluid_within_support(k, f, grid, xs)) {
+      // What is not fluid may be solid rather than air: a wall or another body across a gap,
+      // or the floor under a body's face (there the ghosts must go on holding the fluid off
+      // the edge, though no fluid sees them).
+      std::array<NeighbourGrid::Range, 9> srows;
+      const int ns = solid_grid.neighbour_rows_within(xm.x(), xm.y(), xm.z(), 2.0 * k.h, srows);
+      for (int r = 0; r < ns && filled < full; ++r)
+        for (std::uint32_t i = srows[r].first; i < srows[r].second; ++i) {
+          if (s.body[i] == s.body[j] && s.body[i] >= 0) continue;
+          const double r2 = Vec3(s.x[i] - xm.x(), s.y[i] - xm.y(), s.z[i] - xm.z()).squaredNorm();
+          if (r2 < support2) filled += w.w(std::sqrt(r2)) * s.volume[i];
+        }
+      if (filled < full && !walls.faces.empty()) {
+        const double d = nearest_wall(walls, xm).distance;  // > 0 on the fluid side
+        filled += d <= 0.0 ? 1.0 : 1.0 - half_space(d * inv_h);
+      }
+    }
+    s.mirror_fill[j] = std::clamp(filled / full, 0.0, 1.0);
     const Vec3 ug = um - 2.0 * (um - us).dot(ns) * ns;
     s.gx[j] = ug.x(), s.gy[j] = ug.y(), s.gz[j] = ug.z();
   }

@@ -9,6 +9,7 @@ void SolidParticles::push_back(const Vec3& pos, const Vec3& normal_into_solid, d
   nx.push_back(normal_into_solid.x()), ny.push_back(normal_into_solid.y());
   nz.push_back(normal_into_solid.z());
   volume.push_back(vol);
+  mirror_fill.push_back(1.0);
   kind.push_back(k);
   body.push_back(b);
   source.push_back(source_index);
@@ -25,7 +26,7 @@ void gather(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
 
 void SolidParticles::permute(const std::vector<std::uint32_t>& order) {
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &nx, &ny, &nz, &volume, &p, &depth,
-                  &gx, &gy, &gz})
+                  &gx, &gy, &gz, &mirror_fill})
     gather(*a, order);
   gather(kind, order);
   gather(body, order);

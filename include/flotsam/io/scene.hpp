@@ -49,6 +49,7 @@ struct FluidSpec {
   KernelKind kernel = KernelKind::CubicSpline;
   PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
   BodyContinuityKind body_continuity = BodyContinuityKind::MirroredFlow;
+  bool body_mirror_fill = false;   // weight body particles by the fluid at their mirror points
 };
 
 struct ResolutionSpec {

@@ -27,7 +27,17 @@
 // u_m is a first-order (linear MLS) fit over the fluid particles that see s (as in eq. 14),
 // falling back to Shepard where the fit is ill-posed (too few particles, a free surface), and to
 // the body's own velocity where no fluid is near.
+//
+// Where the mirror point is not in the fluid (above a free surface, in the air beside a jet or
+// a keel about to touch the water), there is nothing to mirror: a ghost stands for the fluid
+// at its mirror point, so each body particle counts in eq. (12)-(13) with the share of its
+// mirror point's support that fluid, walls or other bodies fill (mirror_fill). Without it
+// every body particle within 2h of a free surface compressed the fluid as if water filled the
+// gap: a keel reaching still water felt the acoustic pressure rho c V over the 2h-wide band
+// that its particles saw, not over the wetted width, and the Yettou wedge lost twice
+// Wagner's momentum in the first 5 ms (vz-rms 0.94 m/s at dx = 0.01 m; with the fill, 0.30).
 #pragma once
+#include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
 #include "flotsam/sph/neighbour_grid.hpp"
@@ -35,8 +45,12 @@
 
 namespace flotsam {
 
-// Fills gx, gy, gz of the body particles (kind 1) from the predicted fluid velocities.
+// Fills gx, gy, gz and mirror_fill of the body particles (kind 1) from the predicted fluid
+// velocities. The fill counts, beside the fluid, the solid particles of other bodies and of
+// particle walls (solid_grid: s in cell order) and the semi-analytic walls `walls` (their
+// virtual continuum fills the support beyond their faces).
 void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
-                               const NeighbourGrid& grid, SolidParticles& s);
+                               const NeighbourGrid& grid, const NeighbourGrid& solid_grid,
+                               const WallGeometry& walls, SolidParticles& s);
 
 }  // namespace flotsam
