@@ -104,13 +104,15 @@ TEST(BodyCases, SpinningDiscLeavesTheWaterStill) {
 }
 
 // Floating face-up is unstable for a cube of relative density 0.5 (metacentric height < 0): at
-// the end the cube must have rolled at least 30 deg away from face-up, with its centre on the
-// waterline within one dx (half submerged).
-TEST(BodyCases, FloatingCubeLeavesFaceUp) {
+// the end (3 s) the cube must have rolled at least 30 deg away from face-up, with its centre on
+// the waterline within one dx (half submerged), and have settled: angular speed under
+// 0.05 rad/s over the last half second (the bodies issue's criteria; the shipped dx = 0.01 m).
+TEST(BodyCases, FloatingCubeLeavesFaceUpAndSettles) {
   const fs::path dir = fresh_dir("floating-cube");
-  const auto m = run_case("floating-cube", {"resolution.dx=0.01", "time.end=1.5"}, dir);
+  const auto m = run_case("floating-cube", {}, dir);
   EXPECT_GE(metric(m, "tilt-min-deg"), 30.0);
   EXPECT_LT(metric(m, "waterline-offset"), 0.01);
+  EXPECT_LT(metric(m, "late-angular-speed"), 0.05);
 }
 
 // Yettou et al. (2006): the 25 deg wedge dropped at 5.05 m/s must follow the measured downward

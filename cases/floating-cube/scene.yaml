@@ -5,7 +5,11 @@
 name: floating-cube
 dimensions: 3
 gravity: [0, 0, -9.81]
-fluid: {density: 1000, sound_speed: 15.0, artificial_viscosity: 0.1, density_diffusion: 0.1}
+# alpha = 1.0 as in SPHERA's floating-cube runs (METHOD_NOTES 4.3): with 0.1 the tank's sloshing
+# (period 0.53 s) trades its energy back and forth with the cube's rocking for longer than the run.
+# body_mirror_fill: no ghosts in the air above the waterline (README.md).
+fluid: {density: 1000, sound_speed: 15.0, artificial_viscosity: 1.0, density_diffusion: 0.1,
+        body_mirror_fill: true}
 resolution: {dx: 0.01, h_over_dx: 1.3, body_dx_ratio: 2}   # 0.005 stops at t = 0.37 s (README)
 time: {end: 3.0, cfl: 0.1}
 frontiers:
