@@ -214,6 +214,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"NanFluidDensity",
                  base({{3, "fluid: {density: .NaN, sound_speed: 20}"}}),
                  {":3", "(fluid.density)", "finite number"}},
+        BadInput{"MirrorFillWithoutTheMirroredFlow",
+                 base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: own-velocity, "
+                           "body_mirror_fill: true}"}}),
+                 {":3", "(fluid.body_mirror_fill)", "needs body_continuity"}},
         BadInput{
             "InfiniteBodyDensity",
             with_bodies({body("cube", "mesh: cube.obj, density: .inf, position: [0.3, 0.3, 0.3]")}),

@@ -318,9 +318,12 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             const double fc = kernel_f<Base>(q, inv_r, sig_base);
             const double fp = kernel_f<Press>(q, inv_r, sig_press);
             const double vs = s.volume[j];
+            // The ghost's volume: V_s times the filled share of its mirror point's support
+            // (1 unless fluid.body_mirror_fill; mirror_velocity_Marrone2011.hpp).
             const double vs_fill = vs * s.mirror_fill[j];
             // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
-            const double pressure = -k.rho_ref * vs_fill * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
+            const double pressure =
+                -k.rho_ref * vs_fill * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
             axi += pressure * dx;
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;

@@ -21,8 +21,9 @@ struct SolidParticles {
                                    // (0 for walls); places the mirror point of eq. (12)
   std::vector<double> gx, gy, gz;  // body particles: the mirrored fluid velocity that the
                                    // continuity term eq. (12) sees (mirror_velocity_Marrone2011)
-  std::vector<double> mirror_fill;  // body particles: how much fluid fills the support at the
-                                    // mirror point, 0..1, recomputed with gx, gy, gz; 1 for walls
+  std::vector<double> mirror_fill;  // body particles: the filled share (fluid, walls, other
+                                    // bodies) of the mirror point's support, 0..1, recomputed
+                                    // with gx, gy, gz; 1 for walls and with the fill off
   std::vector<std::int8_t> kind;   // 1 body particle, 2 wall particle (fields.h5 codes)
   std::vector<std::int32_t> body;  // body index, -1 for walls
   std::vector<std::int32_t> source;  // body particles: index m in BodyParticleModel; -1 walls
