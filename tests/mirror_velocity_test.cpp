@@ -61,16 +61,21 @@ Stagnation make_stagnation(BodyContinuity how, double gap = 0.0) {
   return c;
 }
 
+// The fluid's rates with the body particles as they stand (ghost velocities and fill).
+void compute_rates(Stagnation& c) {
+  RateSources sources;
+  sources.solids = &c.s;
+  sources.solid_grid = &c.solid_grid;
+  compute_fluid_rates(c.k, c.f, c.grid, sources);
+}
+
 // The largest |drho/dt| / (rho K) over the fluid particles within 2h of the body and 2h of the
 // stagnation line (away from the block's open sides).
 double near_wall_source(BodyContinuity how) {
   Stagnation c = make_stagnation(how);
   if (how != BodyContinuity::OwnVelocity)
-    compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
-  RateSources sources;
-  sources.solids = &c.s;
-  sources.solid_grid = &c.solid_grid;
-  compute_fluid_rates(c.k, c.f, c.grid, sources);
+    compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, nullptr, c.s);
+  compute_rates(c);
   double worst = 0.0;
   for (std::size_t i = 0; i < c.f.size(); ++i)
     if (c.f.z[i] < 2.0 * c.k.h && std::abs(c.f.x[i] - c.x_c) < 2.0 * c.k.h)
@@ -100,7 +105,7 @@ TEST(MirrorVelocity, StagnationFlowKeepsTheDensityNextToABody) {
 TEST(MirrorVelocity, SlipAlongTheSurfaceIsFree) {
   Stagnation c = make_stagnation(BodyContinuity::MirrorLinear);
   for (std::size_t i = 0; i < c.f.size(); ++i) c.f.pvx[i] = 0.3, c.f.pvz[i] = 0.0;
-  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, nullptr, c.s);
   for (std::size_t j = 0; j < c.s.size(); ++j) {
     EXPECT_NEAR(c.s.gx[j], 0.3, 1e-9);
     EXPECT_NEAR(c.s.gz[j], 0.0, 1e-9);
@@ -112,8 +117,8 @@ TEST(MirrorVelocity, SlipAlongTheSurfaceIsFree) {
 // value, 1 within the few per cent of the lattice sums; away from the block's open sides).
 TEST(MirrorVelocity, BodyParticlesUnderTheFluidCountWhole) {
   Stagnation c = make_stagnation(BodyContinuity::MirrorLinear);
-  c.k.body_mirror_fill = true;
-  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
+  const semi_analytic::PlaneIntegrals flat_face = flat_face_integrals(c.k);
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, &flat_face, c.s);
   int checked = 0;
   for (std::size_t j = 0; j < c.s.size(); ++j) {
     if (std::abs(c.s.x[j] - c.x_c) > 0.25 * 24 * c.k.dx) continue;
@@ -132,16 +137,13 @@ TEST(MirrorVelocity, ABodyAcrossAnAirGapDoesNotCompressTheFluid) {
   Stagnation c = make_stagnation(BodyContinuity::MirrorLinear, 1.5 * 1.3 * 0.01 - 0.005);
   for (std::size_t i = 0; i < c.f.size(); ++i) c.f.pvx[i] = 0.0, c.f.pvz[i] = 0.0;
   for (std::size_t j = 0; j < c.s.size(); ++j) c.s.vz[j] = 5.0;
-  c.k.body_mirror_fill = true;
-  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, c.s);
-  RateSources sources;
-  sources.solids = &c.s;
-  sources.solid_grid = &c.solid_grid;
-  compute_fluid_rates(c.k, c.f, c.grid, sources);
+  const semi_analytic::PlaneIntegrals flat_face = flat_face_integrals(c.k);
+  compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, &flat_face, c.s);
+  compute_rates(c);
   double with_fill = 0.0;
   for (std::size_t i = 0; i < c.f.size(); ++i) with_fill = std::max(with_fill, c.f.drho[i]);
   std::fill(c.s.mirror_fill.begin(), c.s.mirror_fill.end(), 1.0);
-  compute_fluid_rates(c.k, c.f, c.grid, sources);
+  compute_rates(c);
   double as_water = 0.0;
   for (std::size_t i = 0; i < c.f.size(); ++i) as_water = std::max(as_water, c.f.drho[i]);
   std::printf("largest drho/dt: %.1f with the fill, %.1f counting every ghost as water\n",

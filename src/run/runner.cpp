@@ -268,7 +268,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.steps = sim->state().steps;
   sum.t_end = sim->state().t;
   sum.wall_s = wall;
-  const long steps_here = sum.steps - (resumed ? resumed->integer("counters", 3)[0] : 0);
+  const long steps_here = sum.steps - (resumed ? resumed->integer("counters")[0] : 0);
   sum.particle_steps_per_s = wall > 0 ? static_cast<double>(sum.n_fluid) * steps_here / wall : 0.0;
   sum.stages_s = sim->state().stage_seconds;
   sum.stages_s["output"] = output_seconds["output"];
@@ -278,6 +278,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.extra["h"] = model.k.h;
   if (!model.openings.empty())
     sum.extra["fluid_left_through_openings"] = static_cast<double>(sim->state().fluid_left);
+  if (const long spray = sim->state().spray_removed; spray > 0) {
+    sum.extra["spray_particles_removed"] = static_cast<double>(spray);
+    std::ostringstream s;
+    s << "took out " << spray << " spray particles (isolated droplets whose density left the "
+      << "watchdog's range; " << 100.0 * spray / sum.n_fluid << "% of the fluid)";
+    log.line(s.str());
+  }
   if (!model.bodies.bodies.empty()) {
     sum.extra["body_dx"] = scene.body_dx();
     sum.extra["capped_body_accelerations"] = static_cast<double>(sim->state().capped_accelerations);

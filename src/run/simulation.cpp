@@ -86,7 +86,6 @@ Simulation::Simulation(const Scene& scene) {
   k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
   state_.t = scene.time.start;
   k.body_continuity = body_continuity(scene.fluid.body_continuity);
-  k.body_mirror_fill = scene.fluid.body_mirror_fill;
 
   build_frontiers();
   build_bodies();
@@ -108,6 +107,7 @@ Simulation::Simulation(const Scene& scene) {
   if (state_.contacts) st.push_back("impact-boundary-force");
   st.insert(st.end(), {"integrate", "watchdog"});
 
+  if (bodies && wet && scene.fluid.body_mirror_fill) model_.flat_face = flat_face_integrals(k);
   if (bodies && wet) sort_solids();
   sort_particles();
   predict(0.0);
@@ -531,7 +531,8 @@ void Simulation::evaluate_rates() {
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
     if (bodies && model_.k.body_continuity != BodyContinuity::OwnVelocity)
       compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solid_grid,
-                                model_.semi_analytic_walls, state_.solids);
+                                model_.semi_analytic_walls,
+                                model_.flat_face ? &*model_.flat_face : nullptr, state_.solids);
   }
   {
     StageTimer timer{state_.stage_seconds, "fluid-rates"};
@@ -653,6 +654,7 @@ void Simulation::step() {
   state_.dt = dt;
   ++state_.steps;
   StageTimer timer{state_.stage_seconds, "watchdog"};
+  remove_spray();
   check_state();
 }
 
@@ -675,6 +677,55 @@ void Simulation::remove_fluid_that_left() {
   }
   if (keep.size() == n) return;
   state_.fluid_left += static_cast<long>(n - keep.size());
+  f.permute(keep, state_.scratch, state_.scratch_id);
+  for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(keep.size());
+}
+
+// Spray: a fluid particle whose density left the watchdog's range while fewer than a quarter of
+// a full support's particles surround it (a droplet of a few particles thrown off a jet or a
+// splash). Its density then says nothing of the flow's compression: a droplet below the
+// resolution keeps no consistent density (the Yettou wedge's jet root shed three-particle
+// droplets that, at -1.5 MPa, pulled themselves to half density while the flow stayed within
+// 3%), and stopping the run for it, as for a compressed bulk, would end runs whose flow is sound.
+// Such particles are taken out, as DualSPHysics excludes particles out of its density range,
+// and counted (summary.json spray_particles_removed). Spray beyond a thousandth of the fluid
+// (and 10 particles), or a particle with a quarter of a support or more around it, is an
+// instability of the flow: check_state stops the run then. (In a step that takes spray out,
+// check_state's wall-leak test is skipped: its distances were for the particles before.)
+void Simulation::remove_spray() {
+  FluidParticles& f = state_.fluid;
+  const std::size_t n = f.size();
+  const double lo = model_.scene.watchdog.min_density_ratio * model_.k.rho_ref;
+  const double hi = model_.scene.watchdog.max_density_ratio * model_.k.rho_ref;
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isfinite(f.rho[i]) && !(f.rho[i] >= lo && f.rho[i] <= hi))
+      out.push_back(static_cast<std::uint32_t>(i));
+  if (out.empty()) return;
+  const FluidConstants& k = model_.k;
+  const double reach = 2.0 * k.h / k.dx;  // the support's radius in spacings
+  const double full = k.dim == 2 ? std::numbers::pi * reach * reach
+                                 : 4.0 / 3.0 * std::numbers::pi * reach * reach * reach;
+  const long total = static_cast<long>(n) + state_.fluid_left + state_.spray_removed;
+  const long allowed = std::max(10L, total / 1000);
+  std::vector<char> spray(n, 0);
+  long found = 0;
+  for (const std::uint32_t i : out) {
+    if (state_.spray_removed + found >= allowed) break;  // check_state stops on the rest
+    const Vec3 x = f.position(i);
+    const double support2 = 4.0 * k.h * k.h;
+    long around = 0;  // a few candidates per step at most: a plain scan
+#pragma omp parallel for schedule(static) if (n > 8192) reduction(+ : around)
+    for (std::size_t j = 0; j < n; ++j)
+      if ((f.position(j) - x).squaredNorm() < support2) ++around;
+    if (around < 0.25 * full) spray[i] = 1, ++found;
+  }
+  if (found == 0) return;
+  std::vector<std::uint32_t>& keep = state_.order;
+  keep.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!spray[i]) keep.push_back(static_cast<std::uint32_t>(i));
+  state_.spray_removed += found;
   f.permute(keep, state_.scratch, state_.scratch_id);
   for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(keep.size());
 }

@@ -64,7 +64,7 @@ Checkpoint Simulation::snapshot() const {
   c.scene = model_.scene.file.string();
   const State& s = state_;
   c.reals["clock"] = {s.t, s.dt, s.dt_first};
-  c.integers["counters"] = {s.steps, s.capped_accelerations, s.fluid_left};
+  c.integers["counters"] = {s.steps, s.capped_accelerations, s.fluid_left, s.spray_removed};
   const FluidParticles& f = s.fluid;
   for (const auto& [name, v] : fluid_fields(f)) c.reals[std::string("fluid_") + name] = *v;
   c.integers["fluid_id"] = widened(f.id);
@@ -105,16 +105,25 @@ void Simulation::restore(const Checkpoint& c) {
   State& s = state_;
   const std::vector<double>& clock = c.real("clock", 3);
   s.t = clock[0], s.dt = clock[1], s.dt_first = clock[2];
-  const std::vector<std::int64_t>& counters = c.integer("counters", 3);
+  // Checkpoints written before the spray count hold three counters.
+  const std::vector<std::int64_t>& counters = c.integer("counters", 0);
+  if (counters.size() != 3 && counters.size() != 4)
+    throw InputError("--restart " + c.file.string() + ": its 'counters' hold " +
+                     std::to_string(counters.size()) +
+                     " values, not 4: the checkpoint was written for another scene or by another "
+                     "program; restart with the checkpoint.h5 of an earlier run of this scene");
   s.steps = counters[0], s.capped_accelerations = counters[1], s.fluid_left = counters[2];
+  s.spray_removed = counters.size() == 4 ? counters[3] : 0;
   FluidParticles& f = s.fluid;
-  // The particles still in: the scene's, less those that left through its openings.
-  if (s.fluid_left < 0 || static_cast<std::size_t>(s.fluid_left) > f.size())
+  // The particles still in: the scene's, less those that left through its openings and the
+  // spray taken out.
+  const std::int64_t gone = s.fluid_left + s.spray_removed;
+  if (s.fluid_left < 0 || s.spray_removed < 0 || static_cast<std::size_t>(gone) > f.size())
     throw InputError("--restart " + c.file.string() +
                      ": its count of fluid particles that left does not fit this scene: the "
                      "checkpoint was written for another scene or resolution; restart with the "
                      "scene and --set options that wrote it");
-  const std::size_t n = f.size() - static_cast<std::size_t>(s.fluid_left);
+  const std::size_t n = f.size() - static_cast<std::size_t>(gone);
   for (const auto& [name, v] : fluid_fields(f)) *v = c.real(std::string("fluid_") + name, n);
   if (n == 0)  // (a size of 0 reads as "any" above)
     for (const auto& [name, v] : fluid_fields(f)) v->clear();

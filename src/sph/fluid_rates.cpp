@@ -321,9 +321,16 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             // The ghost's volume: V_s times the filled share of its mirror point's support
             // (1 unless fluid.body_mirror_fill; mirror_velocity_Marrone2011.hpp).
             const double vs_fill = vs * s.mirror_fill[j];
-            // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s.
-            const double pressure =
-                -k.rho_ref * vs_fill * (s.p[j] + pi) * inv_rho[i] * inv_rho[i] * fp;
+            // eq. (13) with the fluid-equivalent mass m_s = rho_ref V_s. Against a body the
+            // pair's pressure is kept >= 0, as p_s is (compute_solid_pressures): a body pushes
+            // on the water but never pulls it. With p_s = 0 and the particle's own p < 0 (a jet
+            // stretching along a body is in tension), the pair would draw the particle into the
+            // body: the Yettou wedge's jet root drove particles into its face at 25 m/s, crushed
+            // to 1.6 rho_ref. Particle walls keep Adami's pair: their hydrostatic balance at the
+            // free surface rests on it (with the bound, still water in a 3D particle-wall tank
+            // stirred itself to 1.5 m/s).
+            const double pair = s.kind[j] == 1 ? std::max(0.0, s.p[j] + pi) : s.p[j] + pi;
+            const double pressure = -k.rho_ref * vs_fill * pair * inv_rho[i] * inv_rho[i] * fp;
             axi += pressure * dx;
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;

@@ -4,58 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
-#include <vector>
 
 namespace flotsam {
 
 namespace {
-
-// The part of the kernel's mass on the near side of a plane at distance q h from its centre,
-// 1 - (the part beyond it): what the support of a point at distance q h from a flat wall holds
-// of a fluid filling its side. Tabulated once in q (in [0, 2]) by quadrature of the kernel's
-// profile across the plane.
-class HalfSpaceFill {
- public:
-  HalfSpaceFill(KernelShape shape, int dim) : fill_(kSteps + 1) {
-    const double c = Kernel::norm(shape, dim), dz = 2.0 / kSteps;
-    // slice(z): the kernel integrated over the plane (3D) or line (2D) at distance z.
-    auto slice = [&](double z) {
-      const int m = 400;
-      double sum = 0.0;
-      if (dim == 3) {  // 2 pi int_z^2 r w(r) dr
-        const double dr = (2.0 - z) / m;
-        for (int k = 0; k < m; ++k) {
-          const double r = z + (k + 0.5) * dr;
-          sum += 2.0 * std::numbers::pi * r * Kernel::profile(shape, r) * dr;
-        }
-      } else {  // 2 int_0^sqrt(4 - z^2) w(sqrt(x^2 + z^2)) dx
-        const double xmax = std::sqrt(std::max(0.0, 4.0 - z * z)), dx = xmax / m;
-        for (int k = 0; k < m; ++k) {
-          const double x = (k + 0.5) * dx;
-          sum += 2.0 * Kernel::profile(shape, std::sqrt(x * x + z * z)) * dx;
-        }
-      }
-      return c * sum;
-    };
-    double beyond = 0.0;  // the mass beyond the plane at q = 2 - i dz
-    fill_[kSteps] = 1.0;
-    for (int i = kSteps - 1; i >= 0; --i) {
-      beyond += slice((i + 0.5) * dz) * dz;
-      fill_[i] = 1.0 - beyond;
-    }
-  }
-  double operator()(double q) const {
-    if (q >= 2.0) return 1.0;
-    const double u = std::max(0.0, q) * kSteps / 2.0;
-    const int i = static_cast<int>(u);
-    return fill_[i] + (u - i) * (fill_[i + 1] - fill_[i]);
-  }
-
- private:
-  static constexpr int kSteps = 200;
-  std::vector<double> fill_;
-};
 
 // Whether some fluid particle lies within the support of x (only then does a body particle there
 // act on the fluid, and its fill matter).
@@ -72,19 +24,19 @@ bool fluid_within_support(const FluidConstants& k, const FluidParticles& f,
 
 }  // namespace
 
+semi_analytic::PlaneIntegrals flat_face_integrals(const FluidConstants& k) {
+  return semi_analytic::PlaneIntegrals(
+      semi_analytic::RadialSet(Kernel{k.base, k.dim, k.h}, Kernel{k.pressure, k.dim, k.h}));
+}
+
 void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
                                const NeighbourGrid& grid, const NeighbourGrid& solid_grid,
-                               const WallGeometry& walls, SolidParticles& s) {
+                               const WallGeometry& walls, const semi_analytic::PlaneIntegrals* fill,
+                               SolidParticles& s) {
   const Kernel w{k.base, k.dim, k.h};
   const double support2 = 4.0 * k.h * k.h, inv_h = 1.0 / k.h;
   const bool linear = k.body_continuity == BodyContinuity::MirrorLinear;
   const std::size_t n = s.size();
-  static const HalfSpaceFill fill_2d_cubic(KernelShape::CubicSpline, 2),
-      fill_3d_cubic(KernelShape::CubicSpline, 3), fill_2d_wendland(KernelShape::WendlandC2, 2),
-      fill_3d_wendland(KernelShape::WendlandC2, 3);
-  const HalfSpaceFill& half_space =
-      k.base == KernelShape::WendlandC2 ? (k.dim == 2 ? fill_2d_wendland : fill_3d_wendland)
-                                        : (k.dim == 2 ? fill_2d_cubic : fill_3d_cubic);
   s.mirror_fill.resize(n, 1.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n; ++j) {
@@ -129,10 +81,13 @@ void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
         }
       }
     }
+    const Vec3 ug = um - 2.0 * (um - us).dot(ns) * ns;
+    s.gx[j] = ug.x(), s.gy[j] = ug.y(), s.gz[j] = ug.z();
+    if (!fill) continue;  // every body particle counts whole (mirror_fill stays 1)
     // Fluid reaches up to the surface, d_s from x_m: a fluid filling its side of a flat face
-    // gives x_m the Shepard sum half_space(d_s / h).
-    const double full = half_space(s.depth[j] * inv_h);
-    double filled = k.body_mirror_fill ? shepard : full;
+    // gives x_m the Shepard sum 1 - gamma(d_s), gamma being the kernel's share beyond the face.
+    const double full = 1.0 - fill->at(s.depth[j]).gamma;
+    double filled = shepard;
     if (filled < full && fluid_within_support(k, f, grid, xs)) {
       // What is not fluid may be solid rather than air: a wall or another body across a gap,
       // or the floor under a body's face (there the ghosts must go on holding the fluid off
@@ -147,12 +102,10 @@ void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
         }
       if (filled < full && !walls.faces.empty()) {
         const double d = nearest_wall(walls, xm).distance;  // > 0 on the fluid side
-        filled += d <= 0.0 ? 1.0 : 1.0 - half_space(d * inv_h);
+        filled += d <= 0.0 ? 1.0 : fill->at(d).gamma;
       }
     }
     s.mirror_fill[j] = std::clamp(filled / full, 0.0, 1.0);
-    const Vec3 ug = um - 2.0 * (um - us).dot(ns) * ns;
-    s.gx[j] = ug.x(), s.gy[j] = ug.y(), s.gz[j] = ug.z();
   }
 }
 

@@ -40,6 +40,7 @@
 #include "flotsam/body/rigid_world.hpp"
 #include "flotsam/frontier/openings.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
+#include "flotsam/frontier/semi_analytic_plane_integrals.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/impact/boundary_force_Monaghan2005.hpp"
 #include "flotsam/io/checkpoint_h5.hpp"
@@ -57,6 +58,8 @@ struct Model {
   Box domain;                               // particles outside stop the run
   double floor_z = 0.0;                     // lowest frontier point (dry probes report it)
   std::optional<SemiAnalyticWalls> walls;   // only with semi-analytic frontiers
+  // fluid.body_mirror_fill with bodies: a flat face's kernel share (mirror_velocity_Marrone2011)
+  std::optional<semi_analytic::PlaneIntegrals> flat_face;
   WallGeometry semi_analytic_walls;         // faces of the `kind: semi-analytic` frontiers
   WallGeometry particle_walls;              // faces of the `kind: particles` frontiers
   WallGeometry all_walls;                   // every frontier's faces (bodies' overlaps, contacts)
@@ -93,6 +96,7 @@ struct State {
   std::vector<RigidBodyState> bullet_states;    // Bullet's, after its last step
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   long fluid_left = 0;                          // fluid particles taken out through openings
+  long spray_removed = 0;                       // spray taken out by the watchdog (remove_spray)
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
@@ -137,6 +141,7 @@ class Simulation {
   void evaluate_rates();
   void check_state() const;
   void remove_fluid_that_left();
+  void remove_spray();
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
   void evaluate_contacts();

@@ -53,9 +53,6 @@ struct FluidConstants {
   // not scaled.
   double pressure_gradient_scale = 1.0;
   BodyContinuity body_continuity = BodyContinuity::MirrorLinear;
-  // With the mirrored flow: each body particle counts in eq. (12)-(13) with the share of its
-  // mirror point's support that is filled (mirror_velocity_Marrone2011.hpp); off, all count whole.
-  bool body_mirror_fill = false;
 };
 
 // kappa = -(1/d) sum_b V_b |x_a - x_b|^2 F(r) over a lattice of spacing dx around a particle:

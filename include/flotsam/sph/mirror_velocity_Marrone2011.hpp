@@ -37,6 +37,7 @@
 // that its particles saw, not over the wetted width, and the Yettou wedge lost twice
 // Wagner's momentum in the first 5 ms (vz-rms 0.94 m/s at dx = 0.01 m; with the fill, 0.30).
 #pragma once
+#include "flotsam/frontier/semi_analytic_plane_integrals.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/fluid_rates.hpp"
@@ -45,12 +46,19 @@
 
 namespace flotsam {
 
-// Fills gx, gy, gz and mirror_fill of the body particles (kind 1) from the predicted fluid
-// velocities. The fill counts, beside the fluid, the solid particles of other bodies and of
-// particle walls (solid_grid: s in cell order) and the semi-analytic walls `walls` (their
-// virtual continuum fills the support beyond their faces).
+// The kernel's share beyond a flat face at each distance (PlaneIntegrals::at(d).gamma): what
+// the fill weighs a mirror point's support against. Built once per run, for
+// fluid.body_mirror_fill only.
+semi_analytic::PlaneIntegrals flat_face_integrals(const FluidConstants& k);
+
+// Fills gx, gy, gz of the body particles (kind 1) from the predicted fluid velocities and, when
+// `fill` is given (fluid.body_mirror_fill: flat_face_integrals(k)), their mirror_fill; without
+// it every body particle counts whole. The fill counts, beside the fluid, the solid particles
+// of other bodies and of particle walls (solid_grid: s in cell order) and the semi-analytic
+// walls `walls` (their virtual continuum fills the support beyond their faces).
 void compute_mirror_velocities(const FluidConstants& k, const FluidParticles& f,
                                const NeighbourGrid& grid, const NeighbourGrid& solid_grid,
-                               const WallGeometry& walls, SolidParticles& s);
+                               const WallGeometry& walls, const semi_analytic::PlaneIntegrals* fill,
+                               SolidParticles& s);
 
 }  // namespace flotsam
