@@ -6,6 +6,7 @@
 #include <string>
 
 #include "case_runner.hpp"
+#include "flotsam/io/checkpoint_h5.hpp"
 
 using namespace flotsam::testing_cases;
 
@@ -14,7 +15,8 @@ namespace {
 // Still water 0.2 m deep in a 1 m tank, and in the air above it pairs of blocks thrown at each
 // other at 60 m/s, three times the sound speed: their density leaves [0.5, 1.5] rho_ref in a few
 // steps. `blocks` adds them to the scene's fluid_blocks.
-fs::path write_scene(const std::string& name, const std::string& blocks) {
+fs::path write_scene(const std::string& name, const std::string& blocks,
+                     double end = 0.02) {
   const fs::path dir = fresh_dir(name);
   fs::create_directories(dir);
   std::ofstream(dir / "scene.yaml") << R"(name: )" << name << R"(
@@ -22,7 +24,7 @@ dimensions: 2
 gravity: [0, 0, -9.81]
 fluid: {density: 1000, sound_speed: 20.0, artificial_viscosity: 0.05, density_diffusion: 0.1}
 resolution: {dx: 0.01, h_over_dx: 1.3}
-time: {end: 0.02, cfl: 0.1}
+time: {end: )" << end << R"(, cfl: 0.1}
 frontiers:
   - {name: tank, box: {min: [0, 0], max: [1, 1]}}
 fluid_blocks:
@@ -50,6 +52,30 @@ TEST(Spray, CollidingDropletsAreTakenOutAndCounted) {
   const std::string summary = read(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"spray_particles_removed\": 4"), std::string::npos) << summary;
   EXPECT_NE(read(dir / "out" / "run.log").find("took out 4 spray particles"), std::string::npos);
+}
+
+// A run that took spray out restarts from its checkpoint with the particles still in, and goes
+// on counting: its arrays must all have shrunk with the particles taken out.
+TEST(Spray, ARunThatTookSprayOutRestartsFromItsCheckpoint) {
+  const fs::path dir = write_scene("spray-restart", R"(  - {box: {min: [0.40, 0.6], max: [0.41, 0.62]}, velocity: [60, 0, 0]}
+  - {box: {min: [0.44, 0.6], max: [0.45, 0.62]}, velocity: [-60, 0, 0]}
+)",
+                                   0.01);
+  const std::string scene = (dir / "scene.yaml").string(), out = (dir / "out").string();
+  std::string err;
+  ASSERT_EQ(run_flotsam("run " + scene + " -o " + out + " --quiet", &err), 0) << err;
+  ASSERT_EQ(flotsam::read_checkpoint(dir / "out" / "checkpoint.h5").integer("counters")[3], 4);
+  ASSERT_EQ(run_flotsam("run " + scene + " -o " + out + " --quiet --set time.end=0.02 --restart " +
+                            out + "/checkpoint.h5",
+                        &err),
+            0)
+      << err;
+  const flotsam::Checkpoint end = flotsam::read_checkpoint(dir / "out" / "checkpoint.h5");
+  EXPECT_DOUBLE_EQ(end.real("clock")[0], 0.02);
+  EXPECT_EQ(end.real("fluid_x").size(), 2000u);  // the still water's 100 x 20
+  EXPECT_EQ(end.real("fluid_z").size(), 2000u);
+  EXPECT_NE(read(dir / "out" / "summary.json").find("\"spray_particles_removed\": 4"),
+            std::string::npos);
 }
 
 // Two blocks of 3 x 3 particles collide: 18 particles pressed together hold a full support, and

@@ -41,7 +41,12 @@ void FluidParticles::permute(const std::vector<std::uint32_t>& order, std::vecto
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < n; ++k) scratch[k] = src[order[k]];
 #pragma omp single
-    a->swap(scratch);
+    {
+      a->swap(scratch);
+      // scratch now holds the old array: when `order` keeps fewer particles than there were
+      // (fluid taken out), the next array must not inherit its length.
+      scratch.resize(n);
+    }
   }
   for (std::size_t k = 0; k < n; ++k) scratch_id[k] = id[order[k]];
   id.swap(scratch_id);
