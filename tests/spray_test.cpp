@@ -34,21 +34,27 @@ fluid_blocks:
   return dir;
 }
 
+// Two droplets of two particles each, thrown at each other.
+constexpr char kDroplets[] = R"(  - {box: {min: [0.40, 0.6], max: [0.41, 0.62]}, velocity: [60, 0, 0]}
+  - {box: {min: [0.44, 0.6], max: [0.45, 0.62]}, velocity: [-60, 0, 0]}
+)";
+
+// Runs dir/scene.yaml into dir/out with `extra` options; the exit code, stderr in *err.
+int run_scene(const fs::path& dir, const std::string& extra, std::string* err) {
+  return run_flotsam("run " + (dir / "scene.yaml").string() + " -o " + (dir / "out").string() +
+                         " --quiet" + extra,
+                     err);
+}
+
 }  // namespace
 
 // Two droplets of two particles each collide: four particles, a fifth of a full support (21 at
 // h = 1.3 dx in 2D), so their density says nothing of the flow's compression. They are taken
 // out and counted, and the still water below goes on.
 TEST(Spray, CollidingDropletsAreTakenOutAndCounted) {
-  const fs::path dir = write_scene("spray-droplets", R"(  - {box: {min: [0.40, 0.6], max: [0.41, 0.62]}, velocity: [60, 0, 0]}
-  - {box: {min: [0.44, 0.6], max: [0.45, 0.62]}, velocity: [-60, 0, 0]}
-)");
+  const fs::path dir = write_scene("spray-droplets", kDroplets);
   std::string err;
-  ASSERT_EQ(run_flotsam("run " + (dir / "scene.yaml").string() + " -o " + (dir / "out").string() +
-                            " --quiet",
-                        &err),
-            0)
-      << err;
+  ASSERT_EQ(run_scene(dir, "", &err), 0) << err;
   const std::string summary = read(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"spray_particles_removed\": 4"), std::string::npos) << summary;
   EXPECT_NE(read(dir / "out" / "run.log").find("took out 4 spray particles"), std::string::npos);
@@ -57,20 +63,14 @@ TEST(Spray, CollidingDropletsAreTakenOutAndCounted) {
 // A run that took spray out restarts from its checkpoint with the particles still in, and goes
 // on counting: its arrays must all have shrunk with the particles taken out.
 TEST(Spray, ARunThatTookSprayOutRestartsFromItsCheckpoint) {
-  const fs::path dir = write_scene("spray-restart", R"(  - {box: {min: [0.40, 0.6], max: [0.41, 0.62]}, velocity: [60, 0, 0]}
-  - {box: {min: [0.44, 0.6], max: [0.45, 0.62]}, velocity: [-60, 0, 0]}
-)",
-                                   0.01);
-  const std::string scene = (dir / "scene.yaml").string(), out = (dir / "out").string();
+  const fs::path dir = write_scene("spray-restart", kDroplets, 0.01);
+  const fs::path checkpoint = dir / "out" / "checkpoint.h5";
   std::string err;
-  ASSERT_EQ(run_flotsam("run " + scene + " -o " + out + " --quiet", &err), 0) << err;
-  ASSERT_EQ(flotsam::read_checkpoint(dir / "out" / "checkpoint.h5").integer("counters")[3], 4);
-  ASSERT_EQ(run_flotsam("run " + scene + " -o " + out + " --quiet --set time.end=0.02 --restart " +
-                            out + "/checkpoint.h5",
-                        &err),
-            0)
+  ASSERT_EQ(run_scene(dir, "", &err), 0) << err;
+  ASSERT_EQ(flotsam::read_checkpoint(checkpoint).integer("counters")[3], 4);
+  ASSERT_EQ(run_scene(dir, " --set time.end=0.02 --restart " + checkpoint.string(), &err), 0)
       << err;
-  const flotsam::Checkpoint end = flotsam::read_checkpoint(dir / "out" / "checkpoint.h5");
+  const flotsam::Checkpoint end = flotsam::read_checkpoint(checkpoint);
   EXPECT_DOUBLE_EQ(end.real("clock")[0], 0.02);
   EXPECT_EQ(end.real("fluid_x").size(), 2000u);  // the still water's 100 x 20
   EXPECT_EQ(end.real("fluid_z").size(), 2000u);
@@ -85,9 +85,6 @@ TEST(Spray, ACompressedBlobStopsTheRun) {
   - {box: {min: [0.46, 0.6], max: [0.49, 0.63]}, velocity: [-60, 0, 0]}
 )");
   std::string err;
-  EXPECT_EQ(run_flotsam("run " + (dir / "scene.yaml").string() + " -o " + (dir / "out").string() +
-                            " --quiet",
-                        &err),
-            3);
+  EXPECT_EQ(run_scene(dir, "", &err), 3);
   EXPECT_NE(err.find("density left the allowed range"), std::string::npos) << err;
 }
