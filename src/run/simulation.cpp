@@ -1,9 +1,11 @@
 #include "flotsam/run/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
@@ -677,8 +679,21 @@ void Simulation::remove_fluid_that_left() {
   }
   if (keep.size() == n) return;
   state_.fluid_left += static_cast<long>(n - keep.size());
+  keep_only(keep);
+}
+
+// Shortens the fluid arrays to the particles `keep` lists (in order); the predicted fields are
+// recomputed each step, so they are only cut to length.
+void Simulation::keep_only(const std::vector<std::uint32_t>& keep) {
+  FluidParticles& f = state_.fluid;
   f.permute(keep, state_.scratch, state_.scratch_id);
   for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(keep.size());
+}
+
+std::pair<double, double> Simulation::density_range() const {
+  const double rho_ref = model_.k.rho_ref;
+  return {model_.scene.watchdog.min_density_ratio * rho_ref,
+          model_.scene.watchdog.max_density_ratio * rho_ref};
 }
 
 // Spray: a fluid particle whose density left the watchdog's range while fewer than a quarter of
@@ -695,8 +710,7 @@ void Simulation::remove_fluid_that_left() {
 void Simulation::remove_spray() {
   FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
-  const double lo = model_.scene.watchdog.min_density_ratio * model_.k.rho_ref;
-  const double hi = model_.scene.watchdog.max_density_ratio * model_.k.rho_ref;
+  const double lo = density_range().first, hi = density_range().second;
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(f.rho[i]) && !(f.rho[i] >= lo && f.rho[i] <= hi))
@@ -710,14 +724,18 @@ void Simulation::remove_spray() {
   const long allowed = std::max(10L, total / 1000);
   std::vector<char> spray(n, 0);
   long found = 0;
+  // The grid was sorted this step and the particles have not moved since (the last half-kick
+  // changes only velocities and densities): its rows hold every neighbour within 2h.
+  const double support2 = 4.0 * k.h * k.h;
+  std::array<NeighbourGrid::Range, 9> rows;
   for (const std::uint32_t i : out) {
     if (state_.spray_removed + found >= allowed) break;  // check_state stops on the rest
     const Vec3 x = f.position(i);
-    const double support2 = 4.0 * k.h * k.h;
-    long around = 0;  // a few candidates per step at most: a plain scan
-#pragma omp parallel for schedule(static) if (n > 8192) reduction(+ : around)
-    for (std::size_t j = 0; j < n; ++j)
-      if ((f.position(j) - x).squaredNorm() < support2) ++around;
+    long around = 0;
+    const int nrows = state_.grid.neighbour_rows_within(x.x(), x.y(), x.z(), 2.0 * k.h, rows);
+    for (int r = 0; r < nrows; ++r)
+      for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j)
+        if ((f.position(j) - x).squaredNorm() < support2) ++around;
     if (around < 0.25 * full) spray[i] = 1, ++found;
   }
   if (found == 0) return;
@@ -726,8 +744,7 @@ void Simulation::remove_spray() {
   for (std::size_t i = 0; i < n; ++i)
     if (!spray[i]) keep.push_back(static_cast<std::uint32_t>(i));
   state_.spray_removed += found;
-  f.permute(keep, state_.scratch, state_.scratch_id);
-  for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(keep.size());
+  keep_only(keep);
 }
 
 // Bullet's contact impulses act within single steps, which output rows rarely fall on: what
@@ -742,8 +759,7 @@ void Simulation::add_contact_impulses(double dt) {
 void Simulation::check_state() const {
   const FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
-  const double lo = model_.scene.watchdog.min_density_ratio * model_.k.rho_ref;
-  const double hi = model_.scene.watchdog.max_density_ratio * model_.k.rho_ref;
+  const double lo = density_range().first, hi = density_range().second;
   const double leak = -model_.k.dx;  // deeper than one spacing behind a semi-analytic wall
   const bool has_distances = model_.walls.has_value() && state_.diagnostics.wall_distance.size() == n;
   long bad_finite = -1, bad_density = -1, bad_wall = -1;

@@ -33,6 +33,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flotsam/body/body_setup.hpp"
@@ -142,6 +143,8 @@ class Simulation {
   void check_state() const;
   void remove_fluid_that_left();
   void remove_spray();
+  void keep_only(const std::vector<std::uint32_t>& keep);  // fluid particles `keep` lists
+  std::pair<double, double> density_range() const;      // the watchdog's, in kg/m3
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
   void evaluate_contacts();
