@@ -77,6 +77,20 @@ TEST(BodyCases, LightSquareGetsThePotentialFlowAddedMass) {
   EXPECT_NEAR(a0, expected, 0.2 * expected);
 }
 
+// A body with the density of water, released at rest in still water, stays where it is. The
+// fluid's set-up is not still round a disc (the lattice cut by a curved face leaves gaps that
+// the first row of water falls into), so the scene settles it for 1 s first (time.settle);
+// without that the disc rises 0.13 m in 0.5 s. Bound: two fluid spacings (10 mm) in 0.5 s, the
+// resolution of the surface the water sees (measured: 7.6 mm).
+TEST(BodyCases, NeutralDiscStaysWhereItIsReleasedOnceTheWaterHasSettled) {
+  const fs::path dir = fresh_dir("neutral-disc");
+  run_test_scene("neutral-disc-2d.yaml", dir);
+  const Series z = read_body_column(dir / "bodies.csv", "disc", "z");
+  ASSERT_GT(z.size(), 40u);
+  EXPECT_DOUBLE_EQ(z.front().first, 0.0) << "the clock must start after the settling";
+  for (const auto& [t, value] : z) EXPECT_NEAR(value, 0.2, 0.01) << "t = " << t;
+}
+
 // Where the water must move with the body, the coupling must move it: a piston accelerating a
 // water column at a = 2 m/s2 carries rho (g + a) H W = 708.6 N/m. The weakly compressible column
 // rings about that value with the period 4H/c = 0.06 s; averaged over two periods (t = 0.03 to

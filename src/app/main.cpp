@@ -42,8 +42,11 @@ int check(const std::string& file, const std::vector<std::string>& sets) {
             << "\n"
             << "  first dt = " << dt << " s, about "
             << number_text(std::ceil((scene.time.end - scene.time.start) / dt))
-            << " steps to t = " << scene.time.end << " s\n"
-            << "  stages:";
+            << " steps to t = " << scene.time.end << " s";
+  if (scene.time.settle > 0.0 && !m.dry)
+    std::cout << ", after about " << number_text(std::ceil(scene.time.settle / dt))
+              << " steps of settling (time.settle, bodies held)";
+  std::cout << "\n  stages:";
   for (const std::string& s : m.stages) std::cout << " " << s;
   std::cout << " output\n";
   for (const std::string& note : m.setup_notes) std::cout << "  " << note << "\n";

@@ -89,7 +89,7 @@ ResolutionSpec read_resolution(const Field& f) {
 }
 
 TimeSpec read_time(const Field& f) {
-  f.expect_map({"start", "end", "cfl"});
+  f.expect_map({"start", "end", "cfl", "settle"});
   TimeSpec spec;
   spec.start = f["start"].number_or(spec.start);
   if (!f["end"].exists()) f["end"].fail("time.end is required: the time the run stops at [s]");
@@ -101,6 +101,13 @@ TimeSpec read_time(const Field& f) {
     spec.cfl = cfl.number();
     if (!(spec.cfl > 0.0 && spec.cfl <= 1.0))
       cfl.fail("cfl must be in (0, 1], not " + scene_yaml::show(spec.cfl) + "; the paper uses 0.1");
+  }
+  if (const Field settle = f["settle"]; settle.exists()) {
+    spec.settle = settle.number();
+    if (!(spec.settle >= 0.0 && std::isfinite(spec.settle)))
+      settle.fail("settle (the seconds the fluid settles before the start, bodies held) must "
+                  "be 0 or more, not " +
+                  scene_yaml::show(spec.settle));
   }
   return spec;
 }
@@ -329,6 +336,8 @@ Scene read_scene(const Field& root, const std::filesystem::path& file) {
     root["fluid_blocks"].fail(
         "a scene needs at least one fluid block or one body, e.g. fluid_blocks: "
         "[{box: {min: [0, 0, 0], max: [1, 1, 1]}}]");
+  if (scene.time.settle > 0.0 && scene.fluid_blocks.empty())
+    root["time"]["settle"].fail("a dry scene has no fluid to settle; remove time.settle");
   scene.impact = scene_yaml::read_impact(root["impact"]);
   scene.probes = read_probes(root["probes"], ctx);
   scene.output = read_output(root["output"]);

@@ -245,8 +245,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   };
 
   const auto start = std::chrono::steady_clock::now();
-  if (!restart) emit();  // a restart's outputs at t_resume are written already
   try {
+    if (!restart && scene.time.settle > 0.0 && !model.dry) {
+      log.line("settling the fluid for " + number_text(scene.time.settle) +
+               " s before the start, bodies held (time.settle; no output meanwhile)");
+      sim->settle();
+      std::ostringstream s;
+      s << "settled in " << sim->state().settle_steps << " steps; the largest fluid speed then, "
+        << sim->state().settle_residual_speed << " m/s, was set to zero";
+      log.line(s.str());
+    }
+    if (!restart) emit();  // a restart's outputs at t_resume are written already
     while (sim->state().t < scene.time.end - 1e-12) {
       sim->step();
       emit();
@@ -268,12 +277,18 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   sum.steps = sim->state().steps;
   sum.t_end = sim->state().t;
   sum.wall_s = wall;
-  const long steps_here = sum.steps - (resumed ? resumed->integer("counters")[0] : 0);
+  const long steps_here = sum.steps - (resumed ? resumed->integer("counters")[0] : 0) +
+                         sim->state().settle_steps;
   sum.particle_steps_per_s = wall > 0 ? static_cast<double>(sum.n_fluid) * steps_here / wall : 0.0;
   sum.stages_s = sim->state().stage_seconds;
   sum.stages_s["output"] = output_seconds["output"];
   sum.extra["dt_first"] = sim->state().dt_first;
   if (restart) sum.extra["restarted_at"] = t_resume;  // wall_s and the speed: this part only
+  if (const long settle = sim->state().settle_steps; settle > 0) {  // in wall_s and the speed
+    sum.extra["settle_s"] = scene.time.settle;
+    sum.extra["settle_steps"] = static_cast<double>(settle);
+    sum.extra["settle_residual_speed"] = sim->state().settle_residual_speed;
+  }
   sum.extra["sound_speed"] = model.k.c;
   sum.extra["h"] = model.k.h;
   if (!model.openings.empty())

@@ -557,7 +557,7 @@ void Simulation::evaluate_rates() {
                              state_.solids, state_.solid_grid, state_.grid, state_.fluid,
                              state_.body_loads, state_.safety);
   }
-  if (state_.contacts) {
+  if (state_.contacts && !holding_bodies_) {
     StageTimer timer{state_.stage_seconds, "impact-boundary-force"};
     evaluate_contacts();
   }
@@ -587,7 +587,8 @@ double Simulation::next_dt() const {
 void Simulation::step() {
   FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
-  const double t_end = model_.scene.time.end;
+  // While settling, the step lands on the start instead (settle()).
+  const double t_end = holding_bodies_ ? model_.scene.time.start : model_.scene.time.end;
   double dt = next_dt();
   if (state_.dt_first == 0.0) state_.dt_first = dt;
   if (!(dt >= model_.scene.watchdog.min_dt_ratio * state_.dt_first)) {
@@ -610,7 +611,7 @@ void Simulation::step() {
       f.x[i] += dt * f.vx[i], f.y[i] += dt * f.vy[i], f.z[i] += dt * f.vz[i];
     }
   }
-  if (state_.world) {
+  if (state_.world && !holding_bodies_) {
     {
       StageTimer timer{state_.stage_seconds, rigid_stage()};
       advance_bodies(dt);
@@ -652,9 +653,9 @@ void Simulation::step() {
       f.rho[i] += half * f.drho[i];
     }
   }
-  if (state_.world) add_contact_impulses(dt);
+  if (state_.world && !holding_bodies_) add_contact_impulses(dt);
   state_.dt = dt;
-  ++state_.steps;
+  ++(holding_bodies_ ? state_.settle_steps : state_.steps);
   StageTimer timer{state_.stage_seconds, "watchdog"};
   remove_spray();
   check_state();

@@ -62,6 +62,9 @@ struct TimeSpec {
   double start = 0.0;
   double end = 0.0;
   double cfl = 0.1;  // dt = cfl * 2h / (c + |u|max), the paper's definition
+  // Seconds the fluid settles before `start`, every body held still, with no output; the water
+  // is then still (its velocities set to zero) when the clock starts (Simulation::settle).
+  double settle = 0.0;
 };
 
 struct FrontierSpec {

@@ -98,6 +98,8 @@ struct State {
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   long fluid_left = 0;                          // fluid particles taken out through openings
   long spray_removed = 0;                       // spray taken out by the watchdog (remove_spray)
+  long settle_steps = 0;                        // steps of time.settle (not in `steps`)
+  double settle_residual_speed = 0.0;           // the fastest fluid particle when it ended
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
@@ -114,6 +116,11 @@ class Simulation {
 
   // Advances one step; throws UnstableRun with what diverged, where and when.
   void step();
+
+  // time.settle (simulation_settle.cpp): before the clock starts, the fluid relaxes for that
+  // long around bodies held still, and is then made still. Does nothing when time.settle is 0
+  // or the clock has passed the start (a restart).
+  void settle();
 
   // Checkpoints (simulation_checkpoint.cpp): the whole mutable state, and its restoration into a
   // simulation built from the same scene (InputError when the checkpoint does not fit it). The
@@ -152,6 +159,7 @@ class Simulation {
 
   Model model_;
   State state_;
+  bool holding_bodies_ = false;  // during settle(): the bodies stay where they are, at rest
 };
 
 }  // namespace flotsam
