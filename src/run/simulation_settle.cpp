@@ -6,11 +6,10 @@
 // eq. (13) holds it. That skin relaxes slowly: a disc of radius 0.05 m held 0.2 m deep in 2D
 // (dx = 0.005 m) felt 93 N/m in its first 0.1 s where Archimedes gives 77, and 77.5 only after
 // 0.9 s; released at once with the density of water it rose 0.21 m in 0.7 s and broke the
-// surface, where after 1 s of settling it moved 10 mm and stopped. An experiment starts from
+// surface, where after 1 s of settling it moved 12 mm and stopped. An experiment starts from
 // still water round a body at rest: settling is how the set-up gets there.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "flotsam/body/free_slip_Adami2012.hpp"
 #include "flotsam/core/errors.hpp"
