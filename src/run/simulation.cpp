@@ -111,9 +111,7 @@ Simulation::Simulation(const Scene& scene) {
 
   if (bodies && wet && scene.fluid.body_mirror_fill) model_.flat_face = flat_face_integrals(k);
   if (bodies && wet) sort_solids();
-  sort_particles();
-  predict(0.0);
-  evaluate_rates();
+  prime_rates();
   check_clock_advances(scene, next_dt());
   state_.stage_seconds.clear();
 }
@@ -504,6 +502,12 @@ void Simulation::sort_particles() {
   f.permute(state_.order, state_.scratch, state_.scratch_id);
 }
 
+void Simulation::prime_rates() {
+  sort_particles();
+  predict(0.0);
+  evaluate_rates();
+}
+
 void Simulation::predict(double half_dt) {
   FluidParticles& f = state_.fluid;
   const double c2 = model_.k.c * model_.k.c, rho_ref = model_.k.rho_ref;
@@ -611,7 +615,8 @@ void Simulation::step() {
       f.x[i] += dt * f.vx[i], f.y[i] += dt * f.vy[i], f.z[i] += dt * f.vz[i];
     }
   }
-  if (state_.world && !holding_bodies_) {
+  const bool bodies_move = state_.world && !holding_bodies_;  // held while settling
+  if (bodies_move) {
     {
       StageTimer timer{state_.stage_seconds, rigid_stage()};
       advance_bodies(dt);
@@ -653,7 +658,7 @@ void Simulation::step() {
       f.rho[i] += half * f.drho[i];
     }
   }
-  if (state_.world && !holding_bodies_) add_contact_impulses(dt);
+  if (bodies_move) add_contact_impulses(dt);
   state_.dt = dt;
   ++(holding_bodies_ ? state_.settle_steps : state_.steps);
   StageTimer timer{state_.stage_seconds, "watchdog"};

@@ -55,9 +55,7 @@ void Simulation::settle() {
                          s);
   // The first step's half kick reads these rates: they must be those of the still state (and
   // spray taken out in the last step left the grid unsorted).
-  sort_particles();
-  predict(0.0);
-  evaluate_rates();
+  prime_rates();
 }
 
 }  // namespace flotsam

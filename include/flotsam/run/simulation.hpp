@@ -145,6 +145,9 @@ class Simulation {
   void advance_bodies(double dt);
   void sort_solids();
   void sort_particles();
+  // The rates the first step's half kick reads, of the state as it is: sorts, predicts with
+  // dt = 0 and evaluates (at set-up, and when settling ends).
+  void prime_rates();
   void predict(double half_dt);
   void evaluate_rates();
   void check_state() const;
