@@ -218,6 +218,10 @@ INSTANTIATE_TEST_SUITE_P(
                  base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: own-velocity, "
                            "body_mirror_fill: true}"}}),
                  {":3", "(fluid.body_mirror_fill)", "needs body_continuity"}},
+        BadInput{"MirrorFillWithTheBodyVelocity",
+                 base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: body-velocity, "
+                           "body_mirror_fill: true}"}}),
+                 {":3", "(fluid.body_mirror_fill)", "needs body_continuity", "not body-velocity"}},
         BadInput{
             "InfiniteBodyDensity",
             with_bodies({body("cube", "mesh: cube.obj, density: .inf, position: [0.3, 0.3, 0.3]")}),
@@ -395,7 +399,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownBodyContinuity",
                  base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: mirror}"}}),
                  {":3", "(fluid.body_continuity)", "'mirror'",
-                  "mirrored-flow, mirrored-flow-shepard, own-velocity"}},
+                  "mirrored-flow, mirrored-flow-shepard, own-velocity, body-velocity"}},
         BadInput{"NegativeCheckpointInterval",
                  base({}, {"output: {checkpoint_every: -1}"}),
                  {":10", "(output.checkpoint_every)", "must be >= 0, not -1"}},

@@ -65,7 +65,8 @@ TEST(BodyCases, GateFollowsItsScriptAndHoldsTheWater) {
 //
 // Measured 2.42 m/s2 (16% low) with the mirrored-flow continuity term; the paper's eq. (12) as
 // written (fluid.body_continuity: own-velocity) gives 2.30 (20% low), and an added mass 50% too
-// large once the acoustic start is over (mirror_velocity_Marrone2011.hpp says why).
+// large once the acoustic start is over (mirror_velocity_Marrone2011.hpp says why); Adami's
+// form (fluid.body_continuity: body-velocity) gives 2.56 (11% low).
 TEST(BodyCases, LightSquareGetsThePotentialFlowAddedMass) {
   const fs::path dir = fresh_dir("rising-square");
   run_test_scene("rising-square-2d.yaml", dir);
@@ -103,6 +104,30 @@ TEST(BodyCases, PistonCarriesTheWaterColumn) {
   ASSERT_GT(n, 20);
   const double expected = -1000.0 * (9.81 + 2.0) * 0.3 * 0.2;
   EXPECT_NEAR(mean, expected, 0.02 * std::abs(expected));
+}
+
+// A body moved steadily through still water is held up by Archimedes' rho g A = 24.5 N/m (the
+// dynamic pressure rho U^2 / 2 = 5 Pa is 0.25% of the hydrostatic one at its depth) and resisted:
+// with fluid.body_continuity: body-velocity (Adami's form of eq. 12), over each 0.1 s from 0.1 to
+// 0.6 s (the 0.05 s ramp rings the tank with period 4H/c = 0.08 s), the vertical force within 10%,
+// the start's ringing and the SPH noise on a body 10 spacings wide; the horizontal force against
+// the motion. Measured: 24.2-26.1 N/m and -3.3 to -6.1 N/m (a drag 3-6 times the ~1 N/m of this
+// Reynolds number, about 6). The default mirrored flow lets the density by the faces drift from
+// where the particles are: 20.2-24.4 N/m and, from 0.3 s, a thrust of 2-5 N/m (README).
+TEST(BodyCases, TranslatingSquareKeepsItsBuoyancyWithTheBodyVelocityContinuity) {
+  const fs::path dir = fresh_dir("translating-square");
+  run_test_scene("translating-square-2d.yaml", dir);
+  const double buoyancy = 1000.0 * 9.81 * 0.05 * 0.05;
+  const Series fz = read_body_column(dir / "bodies.csv", "square", "fz_fluid");
+  for (double t0 = 0.1; t0 < 0.55; t0 += 0.1) {
+    const auto [mean, n] = mean_where(fz, [&](double t) { return t >= t0 && t < t0 + 0.1; });
+    ASSERT_GT(n, 5);
+    EXPECT_NEAR(mean, buoyancy, 0.1 * buoyancy) << "from t = " << t0 << " s";
+  }
+  const auto [drag, n] = mean_where(read_body_column(dir / "bodies.csv", "square", "fx_fluid"),
+                                    [](double t) { return t >= 0.1; });
+  ASSERT_GT(n, 20);
+  EXPECT_LT(drag, 0.0) << "the water pushes the square along";
 }
 
 // Free slip: a disc spinning at 2 rad/s (rim speed 0.1 m/s) drags no water and feels no torque.

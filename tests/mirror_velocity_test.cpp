@@ -73,7 +73,7 @@ void compute_rates(Stagnation& c) {
 // stagnation line (away from the block's open sides).
 double near_wall_source(BodyContinuity how) {
   Stagnation c = make_stagnation(how);
-  if (how != BodyContinuity::OwnVelocity)
+  if (mirrors_the_flow(how))
     compute_mirror_velocities(c.k, c.f, c.grid, c.solid_grid, WallGeometry{}, nullptr, c.s);
   compute_rates(c);
   double worst = 0.0;
@@ -91,12 +91,17 @@ double near_wall_source(BodyContinuity how) {
 // eq. (12) as written mirrors only each particle's own velocity, so the body half of the kernel
 // misses the stretching along the surface, du_x/dx = K: a source of 0.19 K on these lattices
 // (the body's share of the kernel moments times K) that raised the density at every front
-// stagnation point of a moving body.
+// stagnation point of a moving body. Adami's form (body-velocity: the body particles' own
+// velocity, zero here, over the whole support) must meet the same bound; measured 0.023 against
+// 0.015 for the mirrored flow.
 TEST(MirrorVelocity, StagnationFlowKeepsTheDensityNextToABody) {
   const double mirrored = near_wall_source(BodyContinuity::MirrorLinear);
   const double own = near_wall_source(BodyContinuity::OwnVelocity);
+  const double body = near_wall_source(BodyContinuity::BodyVelocity);
   EXPECT_LT(mirrored, 0.05) << "own-velocity eq. (12) gives " << own;
-  std::printf("near-wall source / (rho K): mirrored %.4f, own velocity %.4f\n", mirrored, own);
+  EXPECT_LT(body, 0.05) << "Adami's form with the body's own velocity";
+  std::printf("near-wall source / (rho K): mirrored %.4f, own velocity %.4f, body velocity %.4f\n",
+              mirrored, own, body);
   EXPECT_GT(own, 0.1) << "the paper's eq. (12) should show the missing stretching";
 }
 

@@ -57,12 +57,18 @@ FluidSpec read_fluid(const Field& f) {
     spec.body_continuity = f["body_continuity"].word<BodyContinuityKind>(
         {{"mirrored-flow", BodyContinuityKind::MirroredFlow},
          {"mirrored-flow-shepard", BodyContinuityKind::MirroredFlowShepard},
-         {"own-velocity", BodyContinuityKind::OwnVelocity}});
+         {"own-velocity", BodyContinuityKind::OwnVelocity},
+         {"body-velocity", BodyContinuityKind::BodyVelocity}});
   if (const Field fill = f["body_mirror_fill"]; fill.exists()) {
     spec.body_mirror_fill = fill.boolean();
-    if (spec.body_mirror_fill && spec.body_continuity == BodyContinuityKind::OwnVelocity)
+    const bool mirrored = spec.body_continuity == BodyContinuityKind::MirroredFlow ||
+                          spec.body_continuity == BodyContinuityKind::MirroredFlowShepard;
+    if (spec.body_mirror_fill && !mirrored)
       fill.fail("body_mirror_fill weights the mirrored flow's ghosts; it needs body_continuity "
-                "mirrored-flow or mirrored-flow-shepard, not own-velocity");
+                "mirrored-flow or mirrored-flow-shepard, not " +
+                std::string(spec.body_continuity == BodyContinuityKind::OwnVelocity
+                                ? "own-velocity"
+                                : "body-velocity"));
   }
   return spec;
 }

@@ -51,6 +51,7 @@ BodyContinuity body_continuity(BodyContinuityKind k) {
   switch (k) {
     case BodyContinuityKind::MirroredFlowShepard: return BodyContinuity::MirrorShepard;
     case BodyContinuityKind::OwnVelocity: return BodyContinuity::OwnVelocity;
+    case BodyContinuityKind::BodyVelocity: return BodyContinuity::BodyVelocity;
     case BodyContinuityKind::MirroredFlow: break;
   }
   return BodyContinuity::MirrorLinear;
@@ -535,7 +536,7 @@ void Simulation::evaluate_rates() {
   if (state_.solids.size() > 0) {
     StageTimer timer{state_.stage_seconds, bodies ? "body-pressure" : "particle-wall-pressure"};
     compute_solid_pressures(model_.k, state_.fluid, state_.grid, state_.solids);
-    if (bodies && model_.k.body_continuity != BodyContinuity::OwnVelocity)
+    if (bodies && mirrors_the_flow(model_.k.body_continuity))
       compute_mirror_velocities(model_.k, state_.fluid, state_.grid, state_.solid_grid,
                                 model_.semi_analytic_walls,
                                 model_.flat_face ? &*model_.flat_face : nullptr, state_.solids);

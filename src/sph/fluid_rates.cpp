@@ -246,7 +246,8 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
   const double visc = k.alpha * c * h;
   const double diffusion = 2.0 * k.delta * h * c;
   const double gx = k.g.x(), gy = k.g.y(), gz = k.g.z();
-  const bool mirrored = k.body_continuity != BodyContinuity::OwnVelocity;
+  const bool mirrored = mirrors_the_flow(k.body_continuity);
+  const bool body_velocity = k.body_continuity == BodyContinuity::BodyVelocity;
   const double* x = f.x.data();
   const double* y = f.y.data();
   const double* z = f.z.data();
@@ -335,7 +336,16 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;
             const double n_dot_r = -(s.nx[j] * dx + s.ny[j] * dy + s.nz[j] * dz);
-            if (mirrored && s.kind[j] == 1 && n_dot_r > 0.0) {
+            if (body_velocity && s.kind[j] == 1) {
+              // eq. (12) in the form of Adami et al. (2012) for moving walls: every body particle
+              // in the support, with its own (rigid) velocity, rho_a V_s (u_a - u_s) . grad_a W.
+              // It is the rate of change of the body's share of the kernel sum, so the density
+              // next to a body follows where its particles are, as eq. (13) sees them.
+              const double u_dot_r = (vxi - s.vx[j]) * dx +
+                                     (Dim == 3 ? (vyi - s.vy[j]) * dy : 0.0) +
+                                     (vzi - s.vz[j]) * dz;
+              drho += rhoi * u_dot_r * fc * vs;
+            } else if (mirrored && s.kind[j] == 1 && n_dot_r > 0.0) {
               // eq. (12) with the mirrored flow u_g of the body particle (Marrone 2011):
               // rho_a V_s (u_a - u_g) . grad_a W, grad_a W = r_as F.
               const double u_dot_r = (vxi - s.gx[j]) * dx +

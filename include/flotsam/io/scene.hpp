@@ -24,8 +24,11 @@ enum class PressureKernelKind { AntiClustering, Same };
 // default, for which the divergence is exact for a linear flow up to the surface;
 // `mirrored-flow-shepard`, the same with a Shepard average; `own-velocity`, the paper's eq. (12)
 // as written (each fluid particle's own velocity mirrored), which misses the velocity gradient
-// along the surface and gives bodies a drag and an added mass far too large.
-enum class BodyContinuityKind { MirroredFlow, MirroredFlowShepard, OwnVelocity };
+// along the surface and gives bodies a drag and an added mass far too large; `body-velocity`,
+// the body particle's own velocity in the full vector form of Adami et al. (2012), which keeps
+// the density next to a body in step with where its particles are (README: a translating body
+// keeps its buoyancy, which it loses with the mirrored flow).
+enum class BodyContinuityKind { MirroredFlow, MirroredFlowShepard, OwnVelocity, BodyVelocity };
 enum class FrontierKind { SemiAnalytic, Particles };
 // Which side of a frontier's surface holds the fluid: inside a tank, outside an obstacle.
 enum class FluidSide { Inside, Outside };

@@ -31,8 +31,16 @@ namespace flotsam {
 // The velocity a body particle shows the continuity term eq. (12) (see
 // mirror_velocity_Marrone2011.hpp): the fluid particle's own velocity mirrored (the paper's
 // eq. 12 as written), or the fluid velocity at the body particle's mirror point, mirrored,
-// interpolated by Shepard or by a linear fit (the default).
-enum class BodyContinuity { OwnVelocity, MirrorShepard, MirrorLinear };
+// interpolated by Shepard or by a linear fit (the default); or, with BodyVelocity, the body
+// particle's own rigid velocity in the full vector form (Adami et al. 2012), over every body
+// particle in the support.
+enum class BodyContinuity { OwnVelocity, MirrorShepard, MirrorLinear, BodyVelocity };
+
+// Whether body particles show eq. (12) the flow at their mirror points (which must then be
+// interpolated before the rates, compute_mirror_velocities).
+inline bool mirrors_the_flow(BodyContinuity c) {
+  return c == BodyContinuity::MirrorShepard || c == BodyContinuity::MirrorLinear;
+}
 
 // Constant parameters of the fluid rates (part of the model).
 struct FluidConstants {
