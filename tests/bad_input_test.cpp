@@ -219,8 +219,8 @@ INSTANTIATE_TEST_SUITE_P(
                            "body_mirror_fill: true}"}}),
                  {":3", "(fluid.body_mirror_fill)", "needs body_continuity"}},
         BadInput{"MirrorFillWithTheBodyVelocity",
-                 base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: body-velocity, "
-                           "body_mirror_fill: true}"}}),
+                 base({{3, "fluid: {density: 1000, sound_speed: 20, "
+                           "body_continuity: body-velocity, body_mirror_fill: true}"}}),
                  {":3", "(fluid.body_mirror_fill)", "needs body_continuity", "not body-velocity"}},
         BadInput{
             "InfiniteBodyDensity",

@@ -717,7 +717,7 @@ std::pair<double, double> Simulation::density_range() const {
 void Simulation::remove_spray() {
   FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
-  const double lo = density_range().first, hi = density_range().second;
+  const auto [lo, hi] = density_range();
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(f.rho[i]) && !(f.rho[i] >= lo && f.rho[i] <= hi))
@@ -766,7 +766,7 @@ void Simulation::add_contact_impulses(double dt) {
 void Simulation::check_state() const {
   const FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
-  const double lo = density_range().first, hi = density_range().second;
+  const auto [lo, hi] = density_range();
   const double leak = -model_.k.dx;  // deeper than one spacing behind a semi-analytic wall
   const bool has_distances = model_.walls.has_value() && state_.diagnostics.wall_distance.size() == n;
   long bad_finite = -1, bad_density = -1, bad_wall = -1;

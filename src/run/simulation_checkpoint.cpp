@@ -110,8 +110,8 @@ void Simulation::restore(const Checkpoint& c) {
   if (counters.size() != 3 && counters.size() != 4)
     throw InputError("--restart " + c.file.string() + ": its 'counters' hold " +
                      std::to_string(counters.size()) +
-                     " values, not 3 or 4: the checkpoint was written for another scene or by another "
-                     "program; restart with the checkpoint.h5 of an earlier run of this scene");
+                     " values, not 3 or 4: the checkpoint was written for another scene or by "
+                     "another program; restart with the checkpoint.h5 of an earlier run of this scene");
   s.steps = counters[0], s.capped_accelerations = counters[1], s.fluid_left = counters[2];
   s.spray_removed = counters.size() == 4 ? counters[3] : 0;
   FluidParticles& f = s.fluid;
