@@ -92,6 +92,31 @@ TEST(BodyCases, NeutralDiscStaysWhereItIsReleasedOnceTheWaterHasSettled) {
   for (const auto& [t, value] : z) EXPECT_NEAR(value, 0.2, 0.01) << "t = " << t;
 }
 
+// A body that floats stably must stay as it floats. The 49 x 24 mm block of density 800.52 has
+// GM = 8 mm face-up; released at its draft after the water has settled round it (time.settle,
+// which packs the first rows into the lattice's gaps), it must stay within 5 deg of face-up over
+// 1 s (the release rocks it, and SPH noise on a body 12 spacings wide), and float: the fluid's
+// vertical force over the last 0.5 s is its weight within 5%. Measured: 1.1 deg; 9.30-9.41 N/m
+// against 9.23. Before (2026-12-20) its particles lost a column to the mesh's single precision
+// and the block capsized within 0.7 s; with that fixed but no settling it tilts 15 deg.
+TEST(BodyCases, FloatingBlockStaysFaceUp) {
+  const fs::path dir = fresh_dir("floating-block");
+  run_test_scene("floating-block-2d.yaml", dir);
+  const Series qw = read_body_column(dir / "bodies.csv", "block", "qw");
+  const Series qy = read_body_column(dir / "bodies.csv", "block", "qy");
+  ASSERT_EQ(qw.size(), qy.size());
+  ASSERT_GT(qw.size(), 90u);
+  for (std::size_t i = 0; i < qw.size(); ++i) {
+    const double tilt = 2.0 * std::atan2(std::abs(qy[i].second), std::abs(qw[i].second));
+    EXPECT_LT(tilt * 180.0 / std::numbers::pi, 5.0) << "t = " << qw[i].first;
+  }
+  const double weight = 800.52 * 0.049 * 0.024 * 9.81;
+  const auto [mean, n] = mean_where(read_body_column(dir / "bodies.csv", "block", "fz_fluid"),
+                                    [](double t) { return t >= 0.5; });
+  ASSERT_GT(n, 40);
+  EXPECT_NEAR(mean, weight, 0.05 * weight);
+}
+
 // Where the water must move with the body, the coupling must move it: a piston accelerating a
 // water column at a = 2 m/s2 carries rho (g + a) H W = 708.6 N/m. The weakly compressible column
 // rings about that value with the period 4H/c = 0.06 s; averaged over two periods (t = 0.03 to

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 using namespace flotsam;
 
 TEST(LatticeFill, BoxGetsWholeSpacingsCellCentred) {
@@ -23,4 +26,19 @@ TEST(LatticeFill, ClosedMeshMatchesTheBox) {
   // 2D: the y = 0 cross-section of a prism extruded through y = 0.
   const TriangleMesh prism = box_mesh(Box{Vec3(0, -0.05, 0), Vec3(0.1, 0.05, 0.1)});
   EXPECT_EQ(fill_mesh(prism, 0.01, 2).size(), 100u);
+}
+
+// Meshes come in single precision (assimp): a 49 mm side reads as 48.99999872 mm. It must keep
+// its 49 layers, with the outer particles half a spacing inside both faces.
+TEST(LatticeFill, SideOfWholeSpacingsInSinglePrecisionKeepsEveryLayer) {
+  const double half_x = static_cast<float>(0.0245), half_z = static_cast<float>(0.012);
+  const TriangleMesh block = box_mesh(Box{Vec3(-half_x, -0.05, -half_z), Vec3(half_x, 0.05, half_z)});
+  for (const int dim : {2, 3}) {
+    const std::vector<Vec3> p = fill_mesh(block, 0.001, dim);
+    EXPECT_EQ(p.size(), 49u * 24u * (dim == 3 ? 100u : 1u));
+    double lo = 1.0, hi = -1.0;
+    for (const Vec3& q : p) lo = std::min(lo, q.x()), hi = std::max(hi, q.x());
+    EXPECT_NEAR(lo, -0.024, 1e-8);
+    EXPECT_NEAR(hi, 0.024, 1e-8);
+  }
 }

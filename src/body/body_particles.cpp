@@ -32,6 +32,7 @@
 #include <utility>
 
 #include "flotsam/core/errors.hpp"
+#include "flotsam/geometry/lattice_fill.hpp"
 
 namespace flotsam {
 namespace {
@@ -44,11 +45,7 @@ constexpr double kRelativeZero = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------------------
-// The lattice of fill_mesh (lattice_fill.cpp), reproduced expression for expression.
-
-int cells_along(double extent, double dx) {
-  return std::max(0, static_cast<int>(std::floor(extent / dx + 1e-6)));
-}
+// The lattice of fill_mesh (lattice_fill.cpp).
 
 struct Lattice {
   Vec3 origin = Vec3::Zero();
@@ -69,18 +66,12 @@ struct Lattice {
 };
 
 Lattice lattice_of(const TriangleMesh& mesh, double dx, int dim) {
-  Box b = mesh.bounds();
-  if (dim == 3) {  // fill_mesh rounds the box up to whole spacings in 3D
-    const Vec3 e = b.max - b.min;
-    for (int a = 0; a < 3; ++a) b.max[a] = b.min[a] + std::ceil(e[a] / dx) * dx;
-  }
-  const Vec3 e = b.max - b.min;
+  const LatticeFrame frame = lattice_frame(mesh.bounds(), dx, dim);
   Lattice lattice;
-  lattice.origin = b.min;
+  lattice.origin = frame.origin;
   lattice.dx = dx;
   lattice.dim = dim;
-  lattice.n = {cells_along(e.x(), dx), dim == 3 ? cells_along(e.y(), dx) : 1,
-               cells_along(e.z(), dx)};
+  lattice.n = frame.n;
   return lattice;
 }
 

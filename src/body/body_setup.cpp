@@ -71,20 +71,28 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
   const int dim = scene.dimensions;
   const BodyParticleModel& m = setup.particles;
   for (const BodyModel& b : setup.bodies) {
-    for (std::uint32_t i = b.first; i < b.first + b.count; ++i) {
-      const Vec3 p = b.centre + m.offset[i];
+    // Against walls, each particle and each surface particle's point on the mesh: a body's
+    // particles lie from half a spacing to a spacing and a half inside its faces, so a face a
+    // little through a wall may hold none of them beyond it.
+    for (std::uint32_t k = 2 * b.first; k < 2 * (b.first + b.count); ++k) {
+      const std::uint32_t i = k / 2;
+      const bool on_mesh = k % 2 == 1;
+      if (on_mesh && m.area[i] == 0.0) continue;
+      const Vec3 p = b.centre + (on_mesh ? m.surface_offset[i] : m.offset[i]);
       if (!walls.faces.empty()) {
         const WallDistance d = nearest_wall(walls, p);
         if (d.distance < 0.0) {
           const int f = walls.faces[d.face].frontier;
           throw InputError(scene.bodies[&b - setup.bodies.data()].where,
                            "body '" + b.name + "' starts inside frontier '" +
-                               scene.frontiers[f].name + "': its particle at " + point_text(p) +
+                               scene.frontiers[f].name + "': its " +
+                               (on_mesh ? "surface" : "particle") + " at " + point_text(p) +
                                " is " + number_text(-d.distance) +
                                " m behind that frontier's surface; move the body into the fluid "
                                "region (its position is its centre of mass)");
         }
       }
+      if (on_mesh) continue;  // bodies may touch: their particles tell an overlap
       for (const BodyModel& other : setup.bodies) {
         if (&other == &b || !inside_bounds(other.bounds, p, 0.0, dim)) continue;
         if (body_contains(other, p, dim))

@@ -251,8 +251,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                " s before the start, bodies held (time.settle; no output meanwhile)");
       sim->settle();
       std::ostringstream s;
-      s << "settled in " << sim->state().settle_steps << " steps; the largest fluid speed then, "
-        << sim->state().settle_residual_speed << " m/s, was set to zero";
+      s << "settled in " << sim->state().settle_steps << " steps (the water stopped at "
+        << sim->state().settle_stops << " peaks of its kinetic energy); the largest fluid speed "
+        << "then, " << sim->state().settle_residual_speed << " m/s, was set to zero";
       log.line(s.str());
     }
     if (!restart) emit();  // a restart's outputs at t_resume are written already

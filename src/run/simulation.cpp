@@ -660,6 +660,12 @@ void Simulation::step() {
     }
   }
   if (bodies_move) add_contact_impulses(dt);
+  if (holding_bodies_) {
+    damp_settling();
+    // The first half packs the water into the gaps; the second lets it find the balance of
+    // forces that the run starts from (simulation_settle.cpp).
+    if (state_.t < model_.scene.time.start - 0.5 * model_.scene.time.settle) shift_into_gaps();
+  }
   state_.dt = dt;
   ++(holding_bodies_ ? state_.settle_steps : state_.steps);
   StageTimer timer{state_.stage_seconds, "watchdog"};

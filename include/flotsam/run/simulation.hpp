@@ -100,6 +100,9 @@ struct State {
   long spray_removed = 0;                       // spray taken out by the watchdog (remove_spray)
   long settle_steps = 0;                        // steps of time.settle (not in `steps`)
   double settle_residual_speed = 0.0;           // the fastest fluid particle when it ended
+  double settle_kinetic = 0.0;                  // sum of v^2 after the last settling step
+  long settle_stops = 0;                        // kinetic-energy peaks where the fluid was stopped
+  std::vector<Vec3> settle_shift;               // scratch of shift_into_gaps()
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
@@ -118,8 +121,9 @@ class Simulation {
   void step();
 
   // time.settle (simulation_settle.cpp): before the clock starts, the fluid relaxes for that
-  // long around bodies held still, and is then made still. Does nothing when time.settle is 0
-  // or the clock has passed the start (a restart).
+  // long around bodies held still (damped, and packed into the lattice's gaps over the first
+  // half), and is then made still. Does nothing when time.settle is 0 or the clock has passed
+  // the start (a restart).
   void settle();
 
   // Checkpoints (simulation_checkpoint.cpp): the whole mutable state, and its restoration into a
@@ -154,6 +158,8 @@ class Simulation {
   void remove_fluid_that_left();
   void remove_spray();
   void keep_only(const std::vector<std::uint32_t>& keep);  // fluid particles `keep` lists
+  void damp_settling();     // kinetic damping while settling (simulation_settle.cpp)
+  void shift_into_gaps();   // moves the water next to held bodies into the lattice's gaps (same)
   std::pair<double, double> density_range() const;      // the watchdog's, in kg/m3
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
