@@ -32,7 +32,8 @@ TEST(LatticeFill, ClosedMeshMatchesTheBox) {
 // its 49 layers, with the outer particles half a spacing inside both faces.
 TEST(LatticeFill, SideOfWholeSpacingsInSinglePrecisionKeepsEveryLayer) {
   const double half_x = static_cast<float>(0.0245), half_z = static_cast<float>(0.012);
-  const TriangleMesh block = box_mesh(Box{Vec3(-half_x, -0.05, -half_z), Vec3(half_x, 0.05, half_z)});
+  const TriangleMesh block =
+      box_mesh(Box{Vec3(-half_x, -0.05, -half_z), Vec3(half_x, 0.05, half_z)});
   for (const int dim : {2, 3}) {
     const std::vector<Vec3> p = fill_mesh(block, 0.001, dim);
     EXPECT_EQ(p.size(), 49u * 24u * (dim == 3 ? 100u : 1u));

@@ -15,9 +15,9 @@ std::vector<Vec3> fill_box(const Box& box, double dx, int dim);
 
 // The cells a mesh's lattice covers, anchored at its bounding box's minimum (water on a floor or
 // against a wall starts half a spacing from it): points origin + (i + 1/2) dx for 0 <= i < n[a]
-// (n[1] = 1 in 2D). A side within 0.1% of a whole number of spacings counts as whole: meshes come in
-// single precision (assimp), and a 49 mm side read as 48.99999872 mm would otherwise lose a
-// layer, leaving one face 1.5 dx from its particles and the other 0.5 dx.
+// (n[1] = 1 in 2D). A side within 0.1% of a whole number of spacings counts as whole: meshes
+// come in single precision (assimp), and a 49 mm side read as 48.99999872 mm would otherwise
+// lose a layer, leaving one face 1.5 dx from its particles and the other 0.5 dx.
 struct LatticeFrame {
   Vec3 origin = Vec3::Zero();
   std::array<int, 3> n{0, 0, 0};
