@@ -73,7 +73,10 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
   for (const BodyModel& b : setup.bodies) {
     // Against walls, each particle and each surface particle's point on the mesh: a body's
     // particles lie from half a spacing to a spacing and a half inside its faces, so a face a
-    // little through a wall may hold none of them beyond it.
+    // little through a wall may hold none of them beyond it. A face resting on a wall is
+    // allowed: its points may lie behind it by the mesh's single-precision round-off, far
+    // under the 1% of dx_s allowed here.
+    const double resting = 0.01 * scene.body_dx();
     for (std::uint32_t k = 2 * b.first; k < 2 * (b.first + b.count); ++k) {
       const std::uint32_t i = k / 2;
       const bool on_mesh = k % 2 == 1;
@@ -81,7 +84,7 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
       const Vec3 p = b.centre + (on_mesh ? m.surface_offset[i] : m.offset[i]);
       if (!walls.faces.empty()) {
         const WallDistance d = nearest_wall(walls, p);
-        if (d.distance < 0.0) {
+        if (d.distance < (on_mesh ? -resting : 0.0)) {
           const int f = walls.faces[d.face].frontier;
           throw InputError(scene.bodies[&b - setup.bodies.data()].where,
                            "body '" + b.name + "' starts inside frontier '" +
