@@ -71,39 +71,36 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
   const int dim = scene.dimensions;
   const BodyParticleModel& m = setup.particles;
   for (const BodyModel& b : setup.bodies) {
+    const SourceLocation& where = scene.bodies[&b - setup.bodies.data()].where;
     // Against walls, each particle and each surface particle's point on the mesh: a body's
     // particles lie from half a spacing to a spacing and a half inside its faces, so a face a
     // little through a wall may hold none of them beyond it. A face resting on a wall is
     // allowed: its points may lie behind it by the mesh's single-precision round-off, far
     // under the 1% of dx_s allowed here.
     const double resting = 0.01 * scene.body_dx();
-    for (std::uint32_t k = 2 * b.first; k < 2 * (b.first + b.count); ++k) {
-      const std::uint32_t i = k / 2;
-      const bool on_mesh = k % 2 == 1;
-      if (on_mesh && m.area[i] == 0.0) continue;
-      const Vec3 p = b.centre + (on_mesh ? m.surface_offset[i] : m.offset[i]);
-      if (!walls.faces.empty()) {
-        const WallDistance d = nearest_wall(walls, p);
-        if (d.distance < (on_mesh ? -resting : 0.0)) {
-          const int f = walls.faces[d.face].frontier;
-          throw InputError(scene.bodies[&b - setup.bodies.data()].where,
-                           "body '" + b.name + "' starts inside frontier '" +
-                               scene.frontiers[f].name + "': its " +
-                               (on_mesh ? "surface" : "particle") + " at " + point_text(p) +
-                               " is " + number_text(-d.distance) +
-                               " m behind that frontier's surface; move the body into the fluid "
-                               "region (its position is its centre of mass)");
-        }
-      }
-      if (on_mesh) continue;  // bodies may touch: their particles tell an overlap
+    auto check_walls = [&](const Vec3& p, const char* what, double allowed) {
+      if (walls.faces.empty()) return;
+      const WallDistance d = nearest_wall(walls, p);
+      if (!(d.distance < -allowed)) return;
+      const int f = walls.faces[d.face].frontier;
+      throw InputError(where, "body '" + b.name + "' starts inside frontier '" +
+                                  scene.frontiers[f].name + "': its " + what + " at " +
+                                  point_text(p) + " is " + number_text(-d.distance) +
+                                  " m behind that frontier's surface; move the body into the "
+                                  "fluid region (its position is its centre of mass)");
+    };
+    for (std::uint32_t i = b.first; i < b.first + b.count; ++i) {
+      const Vec3 p = b.centre + m.offset[i];
+      check_walls(p, "particle", 0.0);
+      // Bodies may touch: their particles, not their surface points, tell an overlap.
       for (const BodyModel& other : setup.bodies) {
         if (&other == &b || !inside_bounds(other.bounds, p, 0.0, dim)) continue;
         if (body_contains(other, p, dim))
-          throw InputError(scene.bodies[&b - setup.bodies.data()].where,
-                           "body '" + b.name + "' starts inside body '" + other.name +
-                               "' (its particle at " + point_text(p) +
-                               " is inside it); move one of them");
+          throw InputError(where, "body '" + b.name + "' starts inside body '" + other.name +
+                                      "' (its particle at " + point_text(p) +
+                                      " is inside it); move one of them");
       }
+      if (m.area[i] != 0.0) check_walls(b.centre + m.surface_offset[i], "surface", resting);
     }
   }
 }

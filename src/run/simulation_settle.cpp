@@ -141,8 +141,7 @@ void Simulation::shift_into_gaps() {
     nr = state_.grid.neighbour_rows_within(x.x(), x.y(), x.z(), support, rows);
     for (int r = 0; r < nr; ++r)
       for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j)
-        if (j != i) add(f.position(j), k.mass / f.rho[j]);
-    share += base.w(0.0) * k.mass / f.rho[i];
+        add(f.position(j), k.mass / f.rho[j]);  // i itself adds W(0) V_i, no gradient
     WallTerms t;
     if (model_.walls && model_.walls->terms(x, t)) {
       share += t.gamma;
