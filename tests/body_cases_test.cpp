@@ -117,6 +117,28 @@ TEST(BodyCases, FloatingBlockStaysFaceUp) {
   EXPECT_NEAR(mean, weight, 0.05 * weight);
 }
 
+// A block lifting off a floor must draw water into the gap that opens under it. The rising
+// block (net buoyancy 2.3 N/m; one row of water under it at dx = 2 mm) with fluid.body_shifting
+// must have risen more than 5 dx (10 mm) by 0.5 s, upright (tilt under 5 deg at every output);
+// in the experiment it has risen 39 mm by 0.36 s. Without the shifting the rows under it
+// stretch rather than take in a new row, their pressure falls, and it rises less than 0.2 mm in
+// 0.5 s: the water holds it down (README, "Particle shifting next to bodies"). Measured: 15.1 mm
+// with it, 0.15 mm without.
+TEST(BodyCases, LiftingBlockDrawsWaterUnderItWithParticleShifting) {
+  const fs::path dir = fresh_dir("lifting-block");
+  run_test_scene("lifting-block-2d.yaml", dir);
+  const Series z = read_body_column(dir / "bodies.csv", "block", "z");
+  const Series qw = read_body_column(dir / "bodies.csv", "block", "qw");
+  const Series qy = read_body_column(dir / "bodies.csv", "block", "qy");
+  ASSERT_GT(z.size(), 45u);
+  ASSERT_EQ(qw.size(), qy.size());
+  EXPECT_GT(z.back().second - z.front().second, 0.010) << "at t = " << z.back().first;
+  for (std::size_t i = 0; i < qw.size(); ++i) {
+    const double tilt = 2.0 * std::atan2(std::abs(qy[i].second), std::abs(qw[i].second));
+    EXPECT_LT(tilt * 180.0 / std::numbers::pi, 5.0) << "t = " << qw[i].first;
+  }
+}
+
 // Where the water must move with the body, the coupling must move it: a piston accelerating a
 // water column at a = 2 m/s2 carries rho (g + a) H W = 708.6 N/m. The weakly compressible column
 // rings about that value with the period 4H/c = 0.06 s; averaged over two periods (t = 0.03 to

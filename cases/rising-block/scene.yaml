@@ -4,7 +4,12 @@
 name: rising-block
 dimensions: 2
 gravity: [0, 0, -9.81]
-fluid: {density: 1000, sound_speed: 10.0, artificial_viscosity: 0.05, density_diffusion: 0.1}
+# body_shifting: the water must fill the gap that opens under the block as it lifts off the
+# floor; without it the rows under it stretch, their pressure falls, and it never rises.
+# body-velocity: with the default mirrored flow the film left on its top face as it comes out of
+# the water is thrown off, and it floats 9-15 mm too high (README).
+fluid: {density: 1000, sound_speed: 10.0, artificial_viscosity: 0.05, density_diffusion: 0.1,
+        body_shifting: true, body_continuity: body-velocity}
 resolution: {dx: 0.001, h_over_dx: 1.3, body_dx_ratio: 2}
 time: {end: 1.5, cfl: 0.1}
 frontiers:

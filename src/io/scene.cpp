@@ -33,7 +33,7 @@ struct Context {
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
                 "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity",
-                "body_mirror_fill"});
+                "body_mirror_fill", "body_shifting"});
   FluidSpec spec;
   spec.density = f["density"].positive_or(spec.density);
   const Field bulk = f["bulk_modulus"], sound = f["sound_speed"];
@@ -70,6 +70,8 @@ FluidSpec read_fluid(const Field& f) {
                                 ? "own-velocity"
                                 : "body-velocity"));
   }
+  if (const Field shifting = f["body_shifting"]; shifting.exists())
+    spec.body_shifting = shifting.boolean();
   return spec;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "flotsam/body/particle_shifting_Lind2012.hpp"
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
@@ -108,7 +109,10 @@ Simulation::Simulation(const Scene& scene) {
   if (wet && model_.walls) st.push_back("semi-analytic-frontiers");
   if (bodies && wet) st.push_back("body-loads");
   if (state_.contacts) st.push_back("impact-boundary-force");
-  st.insert(st.end(), {"integrate", "watchdog"});
+  st.push_back("integrate");
+  model_.body_shifting = bodies && wet && scene.fluid.body_shifting;
+  if (model_.body_shifting) st.push_back("body-shifting");
+  st.push_back("watchdog");
 
   if (bodies && wet && scene.fluid.body_mirror_fill) model_.flat_face = flat_face_integrals(k);
   if (bodies && wet) sort_solids();
@@ -665,6 +669,14 @@ void Simulation::step() {
     // The first half packs the water into the gaps; the second lets it find the balance of
     // forces that the run starts from (simulation_settle.cpp).
     if (state_.t < model_.scene.time.start - 0.5 * model_.scene.time.settle) shift_into_gaps();
+  } else if (model_.body_shifting) {
+    // -2 c h grad C per unit time, a rate so that the shift over a given time does not depend on
+    // the time step: at CFL 0.1 (dt = 0.2 h / c) 0.4 h^2 grad C a step, twice the settling's
+    // packing. A free surface in motion is left to the flow (particle_shifting_Lind2012.hpp).
+    StageTimer timer{state_.stage_seconds, "body-shifting"};
+    const ShiftRule running{2.0 * model_.k.c * dt / model_.k.h, 0.02, false};
+    shift_fluid_near_bodies(model_.k, running, state_.solids, state_.solid_grid, state_.grid,
+                            model_.walls ? &*model_.walls : nullptr, f, state_.shift_scratch);
   }
   state_.dt = dt;
   ++(holding_bodies_ ? state_.settle_steps : state_.steps);

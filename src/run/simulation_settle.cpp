@@ -9,13 +9,11 @@
 // surface, where after 1 s of settling it moved 12 mm and stopped. An experiment starts from
 // still water round a body at rest: settling is how the set-up gets there.
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "flotsam/body/free_slip_Adami2012.hpp"
+#include "flotsam/body/particle_shifting_Lind2012.hpp"
 #include "flotsam/core/errors.hpp"
-#include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
-#include "flotsam/sph/kernels.hpp"
 #include "flotsam/run/simulation.hpp"
 
 namespace flotsam {
@@ -86,10 +84,8 @@ void Simulation::damp_settling() {
   state_.settle_kinetic = kinetic;
 }
 
-// Particle shifting (after Lind et al. 2012, J. Comput. Phys. 231:1499) as a packing: each fluid
-// particle within the support of a held body moves down the gradient of the kernel's filled
-// share C = sum_j V_j W + sum_s V_s W + gamma_walls, into the gaps that the lattice's cut left
-// round the body, by dr = -beta h^2 grad C, at most a small share of dx a step.
+// The packing: the rows next to a held body shift into the gaps that the lattice's cut left
+// round it (particle_shifting_Lind2012.hpp), 0.2 h^2 grad C a step.
 // Why: damping alone ends in the wrong still state. With continuity density the water does not
 // see a gap as lower pressure; the first row stops short of it where a raised pressure balances
 // the missing share of its support, and that pressure reaches the body through eq. (14). A
@@ -99,65 +95,14 @@ void Simulation::damp_settling() {
 // after 0.2 s of settling with this packing it felt 11.7 N/m and stayed within 1.1 deg (it rose
 // 2-5 mm: the packing takes away only part of the raised pressure). Aligned with the lattice the
 // same body floats within 0.15 deg without any of this.
-// The gradient uses the momentum equation's kernel and scale, so that what the shift makes
-// uniform is what eq. (13) balances. Near a free surface the air also lowers C: there the shift
-// keeps no upward part (still water's surface is level; the rise would lift the surface rows
-// off), but may still move the water sideways into a gap at the waterline. The density follows
-// the hydrostatic profile over the shift: rho += rho_ref g.dr / c^2.
+// Near a free surface the air also lowers C: there the shift keeps no upward part (still water's
+// surface is level; the rise would lift the surface rows off), but may still move the water
+// sideways into a gap at the waterline.
 void Simulation::shift_into_gaps() {
-  const FluidConstants& k = model_.k;
-  FluidParticles& f = state_.fluid;
-  const SolidParticles& s = state_.solids;
-  const std::size_t n = f.size();
-  if (s.size() == 0 || n == 0) return;
-  constexpr double kBeta = 0.2, kMaxStep = 0.02, kSurfaceShare = 0.9;
-  const Kernel base{k.base, k.dim, k.h}, press{k.pressure, k.dim, k.h};
-  const double support = 2.0 * k.h, support2 = support * support, scale = k.pressure_gradient_scale;
-  const Vec3 up = -k.g.normalized();
-  std::vector<Vec3>& shift = state_.settle_shift;
-  shift.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = f.position(i);
-    double share = 0.0;
-    Vec3 grad = Vec3::Zero();
-    bool near_body = false;
-    auto add = [&](const Vec3& xj, double volume) {  // whether xj is in the support
-      Vec3 d = x - xj;
-      if (k.dim == 2) d.y() = 0.0;
-      const double r2 = d.squaredNorm();
-      if (r2 >= support2) return false;
-      const double r = std::sqrt(r2);
-      share += volume * base.w(r);
-      if (r > 1e-12 * k.h) grad += (volume * scale * press.f(r)) * d;
-      return true;
-    };
-    std::array<NeighbourGrid::Range, 9> rows;
-    int nr = state_.solid_grid.neighbour_rows_within(x.x(), x.y(), x.z(), support, rows);
-    for (int r = 0; r < nr; ++r)
-      for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j)
-        if (add(Vec3(s.x[j], s.y[j], s.z[j]), s.volume[j]) && s.kind[j] == 1) near_body = true;
-    if (!near_body) continue;
-    nr = state_.grid.neighbour_rows_within(x.x(), x.y(), x.z(), support, rows);
-    for (int r = 0; r < nr; ++r)
-      for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j)
-        add(f.position(j), k.mass / f.rho[j]);  // i itself adds W(0) V_i, no gradient
-    WallTerms t;
-    if (model_.walls && model_.walls->terms(x, t)) {
-      share += t.gamma;
-      grad -= t.grad_p;  // grad_p integrates the kernel's gradient about the wall's points
-    }
-    Vec3 dr = -kBeta * k.h * k.h * grad;
-    if (share < kSurfaceShare && dr.dot(up) > 0.0) dr -= dr.dot(up) * up;
-    if (const double norm = dr.norm(); norm > kMaxStep * k.dx) dr *= kMaxStep * k.dx / norm;
-    shift[i] = dr;
-  }
-  const double drho_per_metre = k.rho_ref / (k.c * k.c);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& dr = shift[i];
-    f.x[i] += dr.x(), f.y[i] += dr.y(), f.z[i] += dr.z();
-    f.rho[i] += drho_per_metre * k.g.dot(dr);
-  }
+  const ShiftRule packing{0.2, 0.02, true};
+  shift_fluid_near_bodies(model_.k, packing, state_.solids, state_.solid_grid, state_.grid,
+                          model_.walls ? &*model_.walls : nullptr, state_.fluid,
+                          state_.shift_scratch);
 }
 
 }  // namespace flotsam

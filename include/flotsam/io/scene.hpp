@@ -53,6 +53,7 @@ struct FluidSpec {
   PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
   BodyContinuityKind body_continuity = BodyContinuityKind::MirroredFlow;
   bool body_mirror_fill = false;   // weight body particles by the fluid at their mirror points
+  bool body_shifting = false;      // shift the water next to bodies every step (Lind 2012)
 };
 
 struct ResolutionSpec {

@@ -69,6 +69,7 @@ struct Model {
   double acceleration_cap = 0.0;            // |a_s| <= 10 |g| for body particles (eq. 14)
   bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
   bool dry = false;                         // no fluid at all: only bodies and contacts
+  bool body_shifting = false;               // fluid.body_shifting, with bodies in water
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
@@ -102,7 +103,7 @@ struct State {
   double settle_residual_speed = 0.0;           // the fastest fluid particle when it ended
   double settle_kinetic = 0.0;                  // sum of v^2 after the last settling step
   long settle_stops = 0;                        // kinetic-energy peaks where the fluid was stopped
-  std::vector<Vec3> settle_shift;               // scratch of shift_into_gaps()
+  std::vector<Vec3> shift_scratch;              // shift_fluid_near_bodies()' shifts
   SafetyScratch safety;                         // scratch of the bodies' safety reaction
   std::map<std::string, double> stage_seconds;
   // scratch buffers, kept to avoid allocating in the step
