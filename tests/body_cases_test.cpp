@@ -96,9 +96,10 @@ TEST(BodyCases, NeutralDiscStaysWhereItIsReleasedOnceTheWaterHasSettled) {
 // GM = 8 mm face-up; released at its draft after the water has settled round it (time.settle,
 // which packs the first rows into the lattice's gaps), it must stay within 5 deg of face-up over
 // 1 s (the release rocks it, and SPH noise on a body 12 spacings wide), and float: the fluid's
-// vertical force over the last 0.5 s is its weight within 5%. Measured: 1.1 deg; 9.30-9.41 N/m
-// against 9.23. Before (2026-12-20) its particles lost a column to the mesh's single precision
-// and the block capsized within 0.7 s; with that fixed but no settling it tilts 15 deg.
+// vertical force over the last 0.5 s is its weight within 5%. Measured: 1.3 deg, 9.25 N/m against
+// 9.23 (1.1 deg and 9.30-9.41 N/m before commit 88a1d2d reordered the packing's sums). Before
+// (2026-12-20) its particles lost a column to the mesh's single precision and the block capsized
+// within 0.7 s; with that fixed but no settling it tilts 15 deg.
 TEST(BodyCases, FloatingBlockStaysFaceUp) {
   const fs::path dir = fresh_dir("floating-block");
   run_test_scene("floating-block-2d.yaml", dir);

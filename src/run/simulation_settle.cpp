@@ -92,7 +92,7 @@ void Simulation::damp_settling() {
 // 49 x 24 mm block of density 800.52 floating at its draft (2D, dx = 2 mm; gaps of 1.25 dx at
 // its sides and 0.9 dx under it, where dx/2 is right; stable face-up, GM = 8 mm) and held felt
 // 12.6 N/m against its weight of 9.23 without settling, and tilted 15 deg within 1 s once free;
-// after 0.2 s of settling with this packing it felt 11.7 N/m and stayed within 1.1 deg (it rose
+// after 0.2 s of settling with this packing it felt 11.7 N/m and stayed within 1.3 deg (it rose
 // 2-5 mm: the packing takes away only part of the raised pressure). Aligned with the lattice the
 // same body floats within 0.15 deg without any of this.
 // Near a free surface the air also lowers C: there the shift keeps no upward part (still water's
