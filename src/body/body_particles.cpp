@@ -47,11 +47,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---------------------------------------------------------------------------------------------
 // The lattice of fill_mesh (lattice_fill.cpp).
 
-struct Lattice {
-  Vec3 origin = Vec3::Zero();
+struct Lattice : LatticeFrame {  // origin, and the cells along x, y, z (n[1] = 1 in 2D)
   double dx = 0;
   int dim = 3;
-  std::array<int, 3> n{0, 0, 0};  // cells along x, y, z; n[1] = 1 in 2D
 
   Vec3 point(int i, int j, int k) const {
     return Vec3(origin.x() + (i + 0.5) * dx, dim == 3 ? origin.y() + (j + 0.5) * dx : 0.0,
@@ -66,13 +64,7 @@ struct Lattice {
 };
 
 Lattice lattice_of(const TriangleMesh& mesh, double dx, int dim) {
-  const LatticeFrame frame = lattice_frame(mesh.bounds(), dx, dim);
-  Lattice lattice;
-  lattice.origin = frame.origin;
-  lattice.dx = dx;
-  lattice.dim = dim;
-  lattice.n = frame.n;
-  return lattice;
+  return Lattice{lattice_frame(mesh.bounds(), dx, dim), dx, dim};
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -6,23 +6,25 @@
 #include "flotsam/sph/kernels.hpp"
 
 namespace flotsam {
+namespace {
+constexpr double kSurfaceShare = 0.9;  // C below it: the support reaches the air
+}  // namespace
 
 // The gradient uses the momentum equation's kernel and scale, so that what the shift makes
 // uniform is what eq. (13) balances.
-long shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
+void shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
                              const SolidParticles& s, const NeighbourGrid& solid_grid,
                              const NeighbourGrid& grid, const SemiAnalyticWalls* walls,
                              FluidParticles& f, std::vector<Vec3>& scratch) {
   const std::size_t n = f.size();
-  if (s.size() == 0 || n == 0) return 0;
+  if (s.size() == 0 || n == 0) return;
   const Kernel base{k.base, k.dim, k.h}, press{k.pressure, k.dim, k.h};
   const double support = 2.0 * k.h, support2 = support * support, scale = k.pressure_gradient_scale;
   const double largest = rule.max_step * k.dx;
   const Vec3 up = -k.g.normalized();
   std::vector<Vec3>& shift = scratch;
   shift.assign(n, Vec3::Zero());
-  long moved = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : moved)
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x = f.position(i);
     double share = 0.0;
@@ -60,7 +62,6 @@ long shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
     }
     if (const double norm = dr.norm(); norm > largest) dr *= largest / norm;
     shift[i] = dr;
-    ++moved;
   }
   const double drho_per_metre = k.rho_ref / (k.c * k.c);
 #pragma omp parallel for schedule(static) if (n > 8192)
@@ -69,7 +70,6 @@ long shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
     f.x[i] += dr.x(), f.y[i] += dr.y(), f.z[i] += dr.z();
     f.rho[i] += drho_per_metre * k.g.dot(dr);
   }
-  return moved;
 }
 
 }  // namespace flotsam

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <utility>
 
-#include "flotsam/body/particle_shifting_Lind2012.hpp"
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
@@ -674,9 +673,7 @@ void Simulation::step() {
     // the time step: at CFL 0.1 (dt = 0.2 h / c) 0.4 h^2 grad C a step, twice the settling's
     // packing. A free surface in motion is left to the flow (particle_shifting_Lind2012.hpp).
     StageTimer timer{state_.stage_seconds, "body-shifting"};
-    const ShiftRule running{2.0 * model_.k.c * dt / model_.k.h, 0.02, false};
-    shift_fluid_near_bodies(model_.k, running, state_.solids, state_.solid_grid, state_.grid,
-                            model_.walls ? &*model_.walls : nullptr, f, state_.shift_scratch);
+    shift_near_bodies({2.0 * model_.k.c * dt / model_.k.h, 0.02, false});
   }
   state_.dt = dt;
   ++(holding_bodies_ ? state_.settle_steps : state_.steps);

@@ -12,7 +12,6 @@
 #include <cmath>
 
 #include "flotsam/body/free_slip_Adami2012.hpp"
-#include "flotsam/body/particle_shifting_Lind2012.hpp"
 #include "flotsam/core/errors.hpp"
 #include "flotsam/run/simulation.hpp"
 
@@ -98,9 +97,10 @@ void Simulation::damp_settling() {
 // Near a free surface the air also lowers C: there the shift keeps no upward part (still water's
 // surface is level; the rise would lift the surface rows off), but may still move the water
 // sideways into a gap at the waterline.
-void Simulation::shift_into_gaps() {
-  const ShiftRule packing{0.2, 0.02, true};
-  shift_fluid_near_bodies(model_.k, packing, state_.solids, state_.solid_grid, state_.grid,
+void Simulation::shift_into_gaps() { shift_near_bodies({0.2, 0.02, true}); }
+
+void Simulation::shift_near_bodies(const ShiftRule& rule) {
+  shift_fluid_near_bodies(model_.k, rule, state_.solids, state_.solid_grid, state_.grid,
                           model_.walls ? &*model_.walls : nullptr, state_.fluid,
                           state_.shift_scratch);
 }

@@ -27,18 +27,16 @@ namespace flotsam {
 struct ShiftRule {
   double coefficient = 0.2;  // dr = -coefficient h^2 grad C
   double max_step = 0.02;    // the largest shift of one step, in dx
-  // Where C < surface_share the kernel reaches the air: a free surface, where C falls for
-  // want of water and not of packing. `true`: such a particle keeps only the part of its shift
-  // that is not upward (it may still move sideways into a gap at a waterline, and still water's
-  // surface stays level); `false`: it does not move (a surface in motion is left to the flow).
+  // Where C < 0.9 the kernel reaches the air: a free surface, where C falls for want of water
+  // and not of packing. `true`: such a particle keeps only the part of its shift that is not
+  // upward (it may still move sideways into a gap at a waterline, and still water's surface
+  // stays level); `false`: it does not move (a surface in motion is left to the flow).
   bool surface_moves_sideways = true;
 };
-constexpr double kSurfaceShare = 0.9;
 
 // Shifts the fluid particles within 2h of a body particle (kind 1). `walls` may be null (no
 // semi-analytic frontier). `scratch` holds one shift per fluid particle between the passes.
-// Returns the number of particles moved.
-long shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
+void shift_fluid_near_bodies(const FluidConstants& k, const ShiftRule& rule,
                              const SolidParticles& s, const NeighbourGrid& solid_grid,
                              const NeighbourGrid& grid, const SemiAnalyticWalls* walls,
                              FluidParticles& f, std::vector<Vec3>& scratch);

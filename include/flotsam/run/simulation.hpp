@@ -40,6 +40,7 @@
 #include "flotsam/body/free_slip_Adami2012.hpp"
 #include "flotsam/body/rigid_world.hpp"
 #include "flotsam/frontier/openings.hpp"
+#include "flotsam/body/particle_shifting_Lind2012.hpp"
 #include "flotsam/frontier/semi_analytic_DiMonaco2011.hpp"
 #include "flotsam/frontier/semi_analytic_plane_integrals.hpp"
 #include "flotsam/frontier/wall_geometry.hpp"
@@ -161,6 +162,7 @@ class Simulation {
   void keep_only(const std::vector<std::uint32_t>& keep);  // fluid particles `keep` lists
   void damp_settling();     // kinetic damping while settling (simulation_settle.cpp)
   void shift_into_gaps();   // moves the water next to held bodies into the lattice's gaps (same)
+  void shift_near_bodies(const ShiftRule& rule);  // particle_shifting_Lind2012.hpp
   std::pair<double, double> density_range() const;      // the watchdog's, in kg/m3
   const char* rigid_stage() const;  // the Bullet step's stage name
   void check_bodies_in_domain() const;
