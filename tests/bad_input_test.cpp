@@ -400,6 +400,13 @@ INSTANTIATE_TEST_SUITE_P(
                  base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: mirror}"}}),
                  {":3", "(fluid.body_continuity)", "'mirror'",
                   "mirrored-flow, mirrored-flow-shepard, own-velocity, body-velocity"}},
+        BadInput{"WedgeTheoryHeelAsLargeAsItsDeadrise",
+                 base({}, {"validation: {dx: [0.02], wedge: {deadrise: 10, heel: 10, "
+                           "half_breadth: 0.3}}"}),
+                 {":10", "(validation.wedge.heel)", "smaller than the deadrise"}},
+        BadInput{"WedgeTheoryWithoutItsBreadth",
+                 base({}, {"validation: {dx: [0.02], wedge: {deadrise: 20}}"}),
+                 {":10", "(validation.wedge)", "half_breadth"}},
         BadInput{"NegativeCheckpointInterval",
                  base({}, {"output: {checkpoint_every: -1}"}),
                  {":10", "(output.checkpoint_every)", "must be >= 0, not -1"}},

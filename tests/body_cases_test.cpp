@@ -3,6 +3,7 @@
 // of potential flow, a floating cube leaves face-up), and the set-up errors users meet.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -10,6 +11,7 @@
 #include "case_runner.hpp"
 #include "flotsam/run/body_metrics.hpp"
 #include "flotsam/run/series.hpp"
+#include "flotsam/run/wedge_entry_Wagner1932.hpp"
 
 using namespace flotsam;
 using namespace flotsam::testing_cases;
@@ -209,6 +211,28 @@ TEST(BodyCases, WedgeSlowsDownAsInTheExperiment) {
   const fs::path dir = fresh_dir("wedge-symmetric");
   const auto m = run_case("wedge-symmetric-2d", {}, dir);
   EXPECT_LT(metric(m, "vz-rms"), 0.3);
+}
+
+// The paper's heeled wedge (Sec. III.A) at its soft K runs through the slam, and its peak
+// vertical acceleration lies between the two momentum theories of its entry (the strip estimate,
+// each face with its own deadrise): von Karman's, whose water surface stays level, wets the wedge
+// too slowly and is the lower bound; Wagner's flat plate over-predicts the force (Zhao & Faltinsen
+// 1993) and is the upper. The face turned down slams first and harder, so the moment turns the
+// heel back (negative about y). At dx = 0.004 m, half the paper's spacing.
+TEST(BodyCases, HeeledWedgeSlamsBetweenVonKarmanAndWagnerAndTurnsBackItsHeel) {
+  const fs::path dir = fresh_dir("wedge-asymmetric");
+  const auto m = run_case("wedge-asymmetric-2d", {"resolution.dx=0.004"}, dir);
+  const WedgeDrop drop{.mass = 120.08, .speed = 3.459, .deadrise_deg = 20, .heel_deg = 5,
+                       .half_breadth = 0.305};
+  auto peak = [&](WettingModel model) {
+    double a = 0.0;
+    for (const WedgeEntryPoint& p : wedge_entry(drop, model, 0.03, 1e-6))
+      a = std::max(a, p.acceleration / 9.81);
+    return a;
+  };
+  EXPECT_GT(metric(m, "peak-az-over-g"), peak(WettingModel::VonKarman));
+  EXPECT_LT(metric(m, "peak-az-over-g"), peak(WettingModel::Wagner));
+  EXPECT_LT(metric(m, "peak-angular-acceleration"), 0.0);
 }
 
 TEST(BodyCases, BodyScenesBuildTheBodyStages) {

@@ -117,8 +117,37 @@ TEST(Cli, WatchdogStopsAnUnstableRunCleanly) {
   const std::string summary = read(dir / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"unstable\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("at t = "), std::string::npos) << summary;
+  // It says the pressure, so that an impact's own compression can be told from an instability.
+  EXPECT_NE(summary.find("Its pressure c^2 (rho - rho0) is "), std::string::npos) << summary;
   EXPECT_GE(count_frames(dir / "fields.h5"), 1);
   EXPECT_NO_THROW(load_frame(dir / "fields.h5", -1));
+}
+
+// summary.json records how far the fluid was compressed. In still water the densest particle is
+// the floor's row, at its hydrostatic rho0 (1 + g (H - dx/2) / c^2), and the thinnest the top row;
+// the run's first adjustment from the lattice overshoots by a few percent of rho g H (the case
+// holds the pressure within 3% rms), so the densest may exceed the floor's value by up to 20%.
+TEST(Cli, SummaryRecordsHowFarTheFluidWasCompressed) {
+  const fs::path dir = fresh_dir("compression");
+  std::string err;
+  const int code = run_flotsam("run " + (kSource / "cases/hydrostatic-2d/scene.yaml").string() +
+                                   " -o " + dir.string() +
+                                   " --quiet --set resolution.dx=0.02 --set time.end=0.5",
+                               &err);
+  ASSERT_EQ(code, 0) << err;
+  const std::string summary = read(dir / "summary.json");
+  auto number = [&](const std::string& key) {
+    const std::size_t at = summary.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(summary.substr(at + key.size() + 4));
+  };
+  const double g = 9.81, c = 20.0, depth = 0.4, dx = 0.02;
+  const double floor_excess = g * (depth - 0.5 * dx) / (c * c);
+  const double densest = number("density_ratio_max"), thinnest = number("density_ratio_min");
+  EXPECT_GE(densest - 1.0, floor_excess) << summary;
+  EXPECT_LE(densest - 1.0, 1.2 * floor_excess) << summary;
+  EXPECT_GE(thinnest, 1.0) << summary;  // still water holds no tension
+  EXPECT_LE(thinnest - 1.0, 2.0 * g * dx / (c * c)) << summary;  // the top rows, near the surface
+  EXPECT_NE(read(dir / "run.log").find("fluid density within ["), std::string::npos);
 }
 
 // The same scene with 1 and 2 threads gives bit-identical particles: every loop gathers into

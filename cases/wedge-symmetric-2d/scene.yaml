@@ -30,3 +30,4 @@ validation:
   reference: reference/sun_2015_2d_water_wedge_entry_experimental_Yettou_2016_velocity_data.csv
   time_scale: 0.001     # the reference's time is in ms
   value_scale: -1       # and its speed is downward
+  wedge: {deadrise: 25, half_breadth: 0.6}   # the plot draws Wagner's momentum theory too

@@ -286,10 +286,25 @@ BodyEventSpec read_body_event(const Field& f, const std::vector<FrontierSpec>& f
   return e;
 }
 
+WedgeTheorySpec read_wedge_theory(const Field& f) {
+  f.expect_map({"deadrise", "heel", "half_breadth"});
+  WedgeTheorySpec w;
+  if (!f["deadrise"].exists()) f.fail("validation.wedge needs its deadrise [deg], e.g. 20");
+  if (!f["half_breadth"].exists())
+    f.fail("validation.wedge needs its half_breadth [m], keel to chine horizontally");
+  w.deadrise_deg = f["deadrise"].positive();
+  if (!(w.deadrise_deg < 90.0)) f["deadrise"].fail("deadrise is in degrees and below 90");
+  w.heel_deg = f["heel"].number_or(0.0);
+  if (!(std::abs(w.heel_deg) < w.deadrise_deg))
+    f["heel"].fail("the heel must be smaller than the deadrise, or a face would be level");
+  w.half_breadth = f["half_breadth"].positive();
+  return w;
+}
+
 ValidationSpec read_validation(const Field& f, const Context& ctx,
                                const std::vector<FrontierSpec>& frontiers) {
   f.expect_map({"dx", "reference", "metric", "window", "length_scale", "body", "column",
-                "time_scale", "value_scale", "probe", "events", "impact_models"});
+                "time_scale", "value_scale", "probe", "events", "impact_models", "wedge"});
   ValidationSpec spec;
   if (f["dx"].items().empty())
     f["dx"].fail("validation.dx is required: the list of resolutions to run, e.g. [0.02, 0.01]");
@@ -308,6 +323,7 @@ ValidationSpec read_validation(const Field& f, const Context& ctx,
   for (const Field& m : f["impact_models"].items())
     spec.impact_models.push_back(m.word<std::string>(
         {{"none", "none"}, {"boundary-force", "boundary-force"}, {"bullet", "bullet"}}));
+  if (f["wedge"].exists()) spec.wedge = read_wedge_theory(f["wedge"]);
   return spec;
 }
 

@@ -10,6 +10,7 @@
 #include "flotsam/run/plots.hpp"
 #include "flotsam/run/series.hpp"
 #include "flotsam/run/validation.hpp"
+#include "flotsam/run/wedge_entry_Wagner1932.hpp"
 
 namespace flotsam {
 namespace {
@@ -64,6 +65,52 @@ void require_series_keys(const Scene& scene) {
     throw InputError(validation_key(scene, "metric"),
                      "body-series needs validation.reference, body (a body's name) and column "
                      "(a bodies.csv column, e.g. z or vz)");
+}
+
+// The body validation.body names, or null.
+const BodySpec* validation_body(const Scene& scene) {
+  for (const BodySpec& b : scene.bodies)
+    if (b.name == scene.validation->body) return &b;
+  return nullptr;
+}
+
+// The fluid's vertical acceleration of the body over g and its angular acceleration about y, per
+// bodies.csv row (t - t_start), for a body whose mass and inertia the scene gives.
+struct PeakLoadSeries {
+  Series az_over_g, angular_acceleration;
+};
+PeakLoadSeries read_peak_load_series(const Scene& scene, const BodySpec& body,
+                                     const std::filesystem::path& dir) {
+  std::vector<std::string> header;
+  const auto rows = read_body_rows(dir / "bodies.csv", body.name, header);
+  const std::size_t fz = column_index(header, "fz_fluid"), my = column_index(header, "my_fluid");
+  const double g = scene.gravity.norm(), inertia = (*body.inertia)(1, 1);
+  PeakLoadSeries s;
+  for (const auto& row : rows) {
+    const double t = row[0] - scene.time.start;
+    s.az_over_g.emplace_back(t, (row[fz] / *body.mass + scene.gravity.z()) / g);
+    s.angular_acceleration.emplace_back(t, row[my] / inertia);
+  }
+  return s;
+}
+
+// The momentum theory's entry of the scene's wedge (validation.wedge, which must be given), for
+// one wetting model; its t is t - t_start.
+std::vector<WedgeEntryPoint> wedge_theory(const Scene& scene, WettingModel model) {
+  const ValidationSpec& v = *scene.validation;
+  const BodySpec* body = validation_body(scene);
+  if (!body || !body->mass)
+    throw InputError(validation_key(scene, "wedge"),
+                     "the wedge theory needs validation.body naming a body whose mass is given");
+  const WedgeDrop drop{.mass = *body->mass,
+                       .speed = -body->velocity.z(),
+                       .deadrise_deg = v.wedge->deadrise_deg,
+                       .heel_deg = v.wedge->heel_deg,
+                       .half_breadth = v.wedge->half_breadth,
+                       .density = scene.fluid.density,
+                       .gravity = scene.gravity.norm()};
+  const double span = scene.time.end - scene.time.start;
+  return wedge_entry(drop, model, span, span / 2000.0);
 }
 
 }  // namespace
@@ -124,25 +171,46 @@ std::vector<MetricValue> floating_equilibrium_metric(const Scene& scene,
 
 std::vector<MetricValue> body_peak_loads_metric(const Scene& scene,
                                                 const std::filesystem::path& dir) {
-  const ValidationSpec& v = *scene.validation;
-  const BodySpec* body = nullptr;
-  for (const BodySpec& b : scene.bodies)
-    if (b.name == v.body) body = &b;
+  const BodySpec* body = validation_body(scene);
   if (!body || !body->mass || !body->inertia)
     throw InputError(validation_key(scene, "body"),
                      "body-peak-loads needs validation.body naming a body with mass and inertia "
                      "given in the scene");
-  std::vector<std::string> header;
-  const auto rows = read_body_rows(dir / "bodies.csv", v.body, header);
-  const std::size_t fz = column_index(header, "fz_fluid"), my = column_index(header, "my_fluid");
-  const double g = scene.gravity.norm(), inertia = (*body->inertia)(1, 1);
-  double peak_a = 0.0, peak_alpha = 0.0;
-  for (const auto& row : rows) {
-    const double az = row[fz] / *body->mass + scene.gravity.z();
-    if (std::abs(az) > std::abs(peak_a)) peak_a = az;
-    if (std::abs(row[my] / inertia) > std::abs(peak_alpha)) peak_alpha = row[my] / inertia;
-  }
-  return {{"peak-az-over-g", peak_a / g}, {"peak-angular-acceleration", peak_alpha}};
+  const PeakLoadSeries s = read_peak_load_series(scene, *body, dir);
+  auto largest = [](const Series& series) {  // in size, with its sign
+    double peak = 0.0;
+    for (const auto& point : series)
+      if (std::abs(point.second) > std::abs(peak)) peak = point.second;
+    return peak;
+  };
+  return {{"peak-az-over-g", largest(s.az_over_g)},
+          {"peak-angular-acceleration", largest(s.angular_acceleration)}};
+}
+
+bool plot_body_peak_loads(const Scene& scene, const std::filesystem::path& dir) {
+  const ValidationSpec& v = *scene.validation;
+  const BodySpec* body = validation_body(scene);
+  if (!body || !body->mass || !body->inertia) return true;  // the metric says what is missing
+  const PeakLoadSeries s = read_peak_load_series(scene, *body, dir);
+  const double g = scene.gravity.norm();
+  std::vector<PlotSeries> lines{{"flotsam", s.az_over_g, "lines lw 2"}};
+  if (v.wedge)
+    for (auto [model, name] : {std::pair{WettingModel::Wagner, "Wagner"},
+                               std::pair{WettingModel::VonKarman, "von Karman"}}) {
+      Series theory;
+      for (const WedgeEntryPoint& p : wedge_theory(scene, model))
+        theory.emplace_back(p.t, p.acceleration / g);
+      lines.push_back({std::string(name) + " (momentum theory, to the first chine)", theory,
+                       "lines lw 2 dt 2"});
+    }
+  const bool drew =
+      plot_lines(dir / (v.body + "-az.png"), scene.name + ": " + v.body + " vertical acceleration",
+                 "t - t_start [s]", "a_z / g", lines);
+  return plot_lines(dir / (v.body + "-angular-acceleration.png"),
+                    scene.name + ": " + v.body + " angular acceleration", "t - t_start [s]",
+                    "d omega_y / dt [rad/s2]",
+                    {{"flotsam", s.angular_acceleration, "lines lw 2"}}) &&
+         drew;
 }
 
 bool plot_body_series(const Scene& scene, const std::filesystem::path& dir) {
@@ -154,10 +222,17 @@ bool plot_body_series(const Scene& scene, const std::filesystem::path& dir) {
   Series reference;
   for (const auto& [t, value] : reference_in_run_units(scene, run))
     reference.emplace_back(t - scene.time.start, value);
+  std::vector<PlotSeries> lines{{"flotsam", shifted, "lines lw 2"},
+                                {"reference", reference, "points pt 7 ps 1.2"}};
+  if (v.wedge && v.column == "vz") {  // the theory's downward speed, as the run's vz
+    Series theory;
+    for (const WedgeEntryPoint& p : wedge_theory(scene, WettingModel::Wagner))
+      theory.emplace_back(p.t, -p.speed);
+    lines.push_back({"Wagner (momentum theory, to the first chine)", theory, "lines lw 2 dt 2"});
+  }
   return plot_lines(dir / (v.body + "-" + v.column + ".png"),
                     scene.name + ": " + v.body + " " + v.column, "t - t_start [s]", v.column,
-                    {{"flotsam", shifted, "lines lw 2"},
-                     {"reference", reference, "points pt 7 ps 1.2"}});
+                    lines);
 }
 
 }  // namespace flotsam

@@ -292,6 +292,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   }
   sum.extra["sound_speed"] = model.k.c;
   sum.extra["h"] = model.k.h;
+  if (const double seen = sim->state().density_max_seen; seen > 0.0) {  // a step was checked
+    const double rho_ref = model.k.rho_ref;
+    sum.extra["density_ratio_min"] = sim->state().density_min_seen / rho_ref;
+    sum.extra["density_ratio_max"] = seen / rho_ref;
+    std::ostringstream s;
+    s << "fluid density within [" << sim->state().density_min_seen / rho_ref << ", "
+      << seen / rho_ref << "] rho0 over the steps run (the watchdog allows ["
+      << scene.watchdog.min_density_ratio << ", " << scene.watchdog.max_density_ratio
+      << "]); the largest pressure is " << model.k.c * model.k.c * (seen - rho_ref) << " Pa";
+    log.line(s.str());
+  }
   if (!model.openings.empty())
     sum.extra["fluid_left_through_openings"] = static_cast<double>(sim->state().fluid_left);
   if (const long spray = sim->state().spray_removed; spray > 0) {

@@ -664,10 +664,7 @@ void Simulation::step() {
   }
   if (bodies_move) add_contact_impulses(dt);
   if (holding_bodies_) {
-    damp_settling();
-    // The first half packs the water into the gaps; the second lets it find the balance of
-    // forces that the run starts from (simulation_settle.cpp).
-    if (state_.t < model_.scene.time.start - 0.5 * model_.scene.time.settle) shift_into_gaps();
+    settle_step();
   } else if (model_.body_shifting) {
     // -2 c h grad C per unit time, a rate so that the shift over a given time does not depend on
     // the time step: at CFL 0.1 (dt = 0.2 h / c) 0.4 h^2 grad C a step, twice the settling's
@@ -778,21 +775,29 @@ void Simulation::add_contact_impulses(double dt) {
     state_.contact_impulses[b] += dt * state_.contact_loads[b].force;
 }
 
-void Simulation::check_state() const {
+void Simulation::check_state() {
   const FluidParticles& f = state_.fluid;
   const std::size_t n = f.size();
   const auto [lo, hi] = density_range();
   const double leak = -model_.k.dx;  // deeper than one spacing behind a semi-analytic wall
   const bool has_distances = model_.walls.has_value() && state_.diagnostics.wall_distance.size() == n;
   long bad_finite = -1, bad_density = -1, bad_wall = -1;
-#pragma omp parallel for schedule(static) if (n > 8192) reduction(max : bad_finite, bad_density, bad_wall)
+  double rho_min = state_.density_min_seen, rho_max = state_.density_max_seen;
+#pragma omp parallel for schedule(static) if (n > 8192) \
+    reduction(max : bad_finite, bad_density, bad_wall, rho_max) reduction(min : rho_min)
   for (std::size_t i = 0; i < n; ++i) {
     const double sum = f.x[i] + f.y[i] + f.z[i] + f.vx[i] + f.vy[i] + f.vz[i] + f.rho[i];
-    if (!std::isfinite(sum)) bad_finite = std::max(bad_finite, static_cast<long>(i));
-    else if (!(f.rho[i] >= lo && f.rho[i] <= hi)) bad_density = std::max(bad_density, static_cast<long>(i));
+    if (!std::isfinite(sum)) {
+      bad_finite = std::max(bad_finite, static_cast<long>(i));
+      continue;
+    }
+    rho_min = std::min(rho_min, f.rho[i]), rho_max = std::max(rho_max, f.rho[i]);
+    if (!(f.rho[i] >= lo && f.rho[i] <= hi))
+      bad_density = std::max(bad_density, static_cast<long>(i));
     if (has_distances && state_.diagnostics.wall_distance[i] < leak)
       bad_wall = std::max(bad_wall, static_cast<long>(i));
   }
+  state_.density_min_seen = rho_min, state_.density_max_seen = rho_max;
   auto report = [&](long i, const std::string& what, const std::string& advice) {
     std::ostringstream s;
     s << what << " at fluid particle " << f.id[i] << ", position " << point_text(f.position(i))
@@ -803,11 +808,19 @@ void Simulation::check_state() const {
   if (bad_finite >= 0)
     report(bad_finite, "a non-finite value (NaN or infinity) appeared",
            "Lower time.cfl, or raise fluid.artificial_viscosity.");
-  if (bad_density >= 0)
+  if (bad_density >= 0) {
+    // The pressure is there so that the user can tell a compression the flow itself demands (an
+    // impact's, about rho U^2 / 2 for a speed U, which with a soft bulk modulus needs a wider
+    // range) from a numerical one.
+    const double c = model_.k.c, rho = f.rho[bad_density];
+    std::ostringstream advice;
+    advice << "Its pressure c^2 (rho - rho0) is " << c * c * (rho - model_.k.rho_ref)
+           << " Pa. Raise fluid.bulk_modulus (a stiffer fluid compresses less) or lower time.cfl; "
+              "if that pressure is the flow's own (an impact's, about rho U^2 / 2 for a speed U), "
+              "widen the range instead: watchdog.min_density_ratio / max_density_ratio.";
     report(bad_density, "the density left the allowed range [" + std::to_string(lo) + ", " +
-                            std::to_string(hi) + "] kg/m3",
-           "Raise fluid.bulk_modulus (a stiffer fluid compresses less) or lower time.cfl; the "
-           "range is watchdog.min_density_ratio / max_density_ratio.");
+                            std::to_string(hi) + "] kg/m3", advice.str());
+  }
   // A fluid particle deeper than one spacing inside a body went through its surface. Tested in
   // each body's set-up frame, where its mesh is.
   const std::vector<BodyModel>& bodies = model_.bodies.bodies;

@@ -99,6 +99,13 @@ void Simulation::damp_settling() {
 // sideways into a gap at the waterline.
 void Simulation::shift_into_gaps() { shift_near_bodies({0.2, 0.02, true}); }
 
+// The first half of the settling packs the water into the gaps; the second lets it find the
+// balance of forces that the run starts from, without the packing's push.
+void Simulation::settle_step() {
+  damp_settling();
+  if (state_.t < model_.scene.time.start - 0.5 * model_.scene.time.settle) shift_into_gaps();
+}
+
 void Simulation::shift_near_bodies(const ShiftRule& rule) {
   shift_fluid_near_bodies(model_.k, rule, state_.solids, state_.solid_grid, state_.grid,
                           model_.walls ? &*model_.walls : nullptr, state_.fluid,

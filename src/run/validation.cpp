@@ -110,6 +110,7 @@ bool plot_comparison(const Scene& scene, const std::filesystem::path& dir) {
                        {"experiment", experiment, "points pt 7 ps 1.2"}});
   }
   if (v.metric == "body-series") return plot_body_series(scene, dir);
+  if (v.metric == "body-peak-loads") return plot_body_peak_loads(scene, dir);
   if (v.metric == "body-events") return plot_body_events(scene, dir);
   if (v.metric == "hydrostatic-pressure") {
     const LoadedFrame first = load_frame(dir / "fields.h5", 0), last = load_frame(dir / "fields.h5", -1);

@@ -4,7 +4,9 @@ name: stress-heavy-body
 # through, and the water must not be thrown about by a body eight times heavier than itself.
 dimensions: 2
 gravity: [0, 0, -9.81]
-fluid: {density: 1000, sound_speed: 20.0, artificial_viscosity: 0.05, density_diffusion: 0.1}
+# c = 40 m/s: the water squeezed from under the landing body meets it at about 6 m/s, and with
+# c = 20 its water hammer rho c U took the density to the watchdog's 1.5 rho (README.md).
+fluid: {density: 1000, sound_speed: 40.0, artificial_viscosity: 0.05, density_diffusion: 0.1}
 resolution: {dx: 0.005, h_over_dx: 1.3, body_dx_ratio: 2}
 time: {end: 0.6, cfl: 0.1}
 frontiers:

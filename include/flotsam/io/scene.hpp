@@ -177,6 +177,14 @@ struct BodyEventSpec {
   SourceLocation where;
 };
 
+// The wedge a body is, for the momentum theory of its water entry (run/wedge_entry_Wagner1932.hpp)
+// that wedge cases are drawn against; its mass, speed and the water come from the scene.
+struct WedgeTheorySpec {
+  double deadrise_deg = 0.0;
+  double heel_deg = 0.0;
+  double half_breadth = 0.0;  // keel to chine, horizontally, without heel [m]
+};
+
 // What `flotsam validate` runs and how it scores each run against the case's reference.
 struct ValidationSpec {
   std::vector<double> dx;             // resolutions, coarse to fine
@@ -195,6 +203,7 @@ struct ValidationSpec {
   // Each resolution is run with each of these impact models (words of impact.model); empty: the
   // scene's own.
   std::vector<std::string> impact_models;
+  std::optional<WedgeTheorySpec> wedge;  // body-series (vz) and body-peak-loads draw the theory
 };
 
 struct Scene {

@@ -37,5 +37,8 @@ std::vector<MetricValue> body_peak_loads_metric(const Scene& scene,
 
 // The body-series comparison plot (run and reference) into dir/<body>-<column>.png.
 bool plot_body_series(const Scene& scene, const std::filesystem::path& dir);
+// body-peak-loads: <body>-az.png (a_z / g, with the momentum theory of the wedge's entry where
+// validation.wedge is given) and <body>-angular-acceleration.png.
+bool plot_body_peak_loads(const Scene& scene, const std::filesystem::path& dir);
 
 }  // namespace flotsam

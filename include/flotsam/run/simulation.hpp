@@ -29,6 +29,7 @@
 // Stages a scene does not need are not built: the list is in Model::stages.
 #pragma once
 #include <chrono>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -100,6 +101,11 @@ struct State {
   long capped_accelerations = 0;                // body-particle steps with |a_s| capped
   long fluid_left = 0;                          // fluid particles taken out through openings
   long spray_removed = 0;                       // spray taken out by the watchdog (remove_spray)
+  // The thinnest and densest fluid the watchdog saw after each step (spray taken out not
+  // counted), over the steps this process ran: how far the weakly compressible fluid was
+  // compressed, and how near the watchdog's range it came.
+  double density_min_seen = std::numeric_limits<double>::infinity();
+  double density_max_seen = 0.0;
   long settle_steps = 0;                        // steps of time.settle (not in `steps`)
   double settle_residual_speed = 0.0;           // the fastest fluid particle when it ended
   double settle_kinetic = 0.0;                  // sum of v^2 after the last settling step
@@ -156,10 +162,11 @@ class Simulation {
   void prime_rates();
   void predict(double half_dt);
   void evaluate_rates();
-  void check_state() const;
+  void check_state();  // stops an unstable run; records the density's extremes
   void remove_fluid_that_left();
   void remove_spray();
   void keep_only(const std::vector<std::uint32_t>& keep);  // fluid particles `keep` lists
+  void settle_step();       // after each settling step: damps, and packs over the first half
   void damp_settling();     // kinetic damping while settling (simulation_settle.cpp)
   void shift_into_gaps();   // moves the water next to held bodies into the lattice's gaps (same)
   void shift_near_bodies(const ShiftRule& rule);  // particle_shifting_Lind2012.hpp
