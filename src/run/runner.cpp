@@ -39,11 +39,12 @@ void write_frame(FieldsWriter& writer, const Simulation& sim) {
   std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n), rho(n), p(n);
   std::vector<std::int8_t> kind(n, 0);
   std::vector<std::int32_t> body(n, -1);
-  const double c2 = sim.model().k.c * sim.model().k.c, rho_ref = sim.model().k.rho_ref;
+  const FluidConstants& k = sim.model().k;
+  const double c2 = k.c * k.c, rho_ref = k.rho_ref;  // for the walls' density, from eq. (3)
   for (std::size_t i = 0; i < nf; ++i) {
     x[i] = f.x[i], y[i] = f.y[i], z[i] = f.z[i];
     vx[i] = f.vx[i], vy[i] = f.vy[i], vz[i] = f.vz[i];
-    rho[i] = f.rho[i], p[i] = c2 * (f.rho[i] - rho_ref);
+    rho[i] = f.rho[i], p[i] = k.pressure_of(f.rho[i]);
   }
   for (std::size_t j = 0; j < w.size(); ++j) {
     const std::size_t i = nf + j;
@@ -58,9 +59,8 @@ void write_frame(FieldsWriter& writer, const Simulation& sim) {
 void write_probes(ProbesWriter& writer, const Simulation& sim) {
   const State& s = sim.state();
   std::vector<double> pressure(s.fluid.size());
-  const double c2 = sim.model().k.c * sim.model().k.c;
   for (std::size_t i = 0; i < pressure.size(); ++i)
-    pressure[i] = c2 * (s.fluid.rho[i] - sim.model().k.rho_ref);
+    pressure[i] = sim.model().k.pressure_of(s.fluid.rho[i]);
   const ProbeContext ctx{sim.model().k, s.fluid, pressure, s.grid,
                          sim.model().walls ? &*sim.model().walls : nullptr, sim.model().floor_z};
   for (const ProbeSpec& probe : sim.model().scene.probes)
@@ -300,7 +300,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     s << "fluid density within [" << sim->state().density_min_seen / rho_ref << ", "
       << seen / rho_ref << "] rho0 over the steps run (the watchdog allows ["
       << scene.watchdog.min_density_ratio << ", " << scene.watchdog.max_density_ratio
-      << "]); the largest pressure is " << model.k.c * model.k.c * (seen - rho_ref) << " Pa";
+      << "]); the largest pressure is " << model.k.pressure_of(seen) << " Pa";
     log.line(s.str());
   }
   if (!model.openings.empty())

@@ -514,7 +514,7 @@ void Simulation::prime_rates() {
 
 void Simulation::predict(double half_dt) {
   FluidParticles& f = state_.fluid;
-  const double c2 = model_.k.c * model_.k.c, rho_ref = model_.k.rho_ref;
+  const FluidConstants& k = model_.k;
   const std::size_t n = f.size();
   for (auto* a : {&f.pvx, &f.pvy, &f.pvz, &f.prho, &f.p}) a->resize(n);
 #pragma omp parallel for schedule(static) if (n > 8192)
@@ -523,7 +523,7 @@ void Simulation::predict(double half_dt) {
     f.pvy[i] = f.vy[i] + half_dt * f.ay[i];
     f.pvz[i] = f.vz[i] + half_dt * f.az[i];
     f.prho[i] = f.rho[i] + half_dt * f.drho[i];
-    f.p[i] = c2 * (f.prho[i] - rho_ref);  // eq. (3)
+    f.p[i] = k.pressure_of(f.prho[i]);
   }
 }
 
@@ -812,9 +812,8 @@ void Simulation::check_state() {
     // The pressure is there so that the user can tell a compression the flow itself demands (an
     // impact's, about rho U^2 / 2 for a speed U, which with a soft bulk modulus needs a wider
     // range) from a numerical one.
-    const double c = model_.k.c, rho = f.rho[bad_density];
     std::ostringstream advice;
-    advice << "Its pressure c^2 (rho - rho0) is " << c * c * (rho - model_.k.rho_ref)
+    advice << "Its pressure c^2 (rho - rho0) is " << model_.k.pressure_of(f.rho[bad_density])
            << " Pa. Raise fluid.bulk_modulus (a stiffer fluid compresses less) or lower time.cfl; "
               "if that pressure is the flow's own (an impact's, about rho U^2 / 2 for a speed U), "
               "widen the range instead: watchdog.min_density_ratio / max_density_ratio.";

@@ -61,6 +61,8 @@ struct FluidConstants {
   // not scaled.
   double pressure_gradient_scale = 1.0;
   BodyContinuity body_continuity = BodyContinuity::MirrorLinear;
+
+  double pressure_of(double rho) const { return c * c * (rho - rho_ref); }  // eq. (3)
 };
 
 // kappa = -(1/d) sum_b V_b |x_a - x_b|^2 F(r) over a lattice of spacing dx around a particle:
