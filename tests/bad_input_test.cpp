@@ -400,6 +400,11 @@ INSTANTIATE_TEST_SUITE_P(
                  base({{3, "fluid: {density: 1000, sound_speed: 20, body_continuity: mirror}"}}),
                  {":3", "(fluid.body_continuity)", "'mirror'",
                   "mirrored-flow, mirrored-flow-shepard, own-velocity, body-velocity"}},
+        BadInput{"UnknownBodyPressureGradient",
+                 base({{3, "fluid: {density: 1000, sound_speed: 20, "
+                           "body_pressure_gradient: antisymmetric}"}}),
+                 {":3", "(fluid.body_pressure_gradient)", "'antisymmetric'",
+                  "difference, symmetric"}},
         BadInput{"WedgeTheoryHeelAsLargeAsItsDeadrise",
                  base({}, {"validation: {dx: [0.02], wedge: {deadrise: 10, heel: 10, "
                            "half_breadth: 0.3}}"}),

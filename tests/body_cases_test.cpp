@@ -68,7 +68,11 @@ TEST(BodyCases, GateFollowsItsScriptAndHoldsTheWater) {
 // Measured 2.42 m/s2 (16% low) with the mirrored-flow continuity term; the paper's eq. (12) as
 // written (fluid.body_continuity: own-velocity) gives 2.30 (20% low), and an added mass 50% too
 // large once the acoustic start is over (mirror_velocity_Marrone2011.hpp says why); Adami's
-// form (fluid.body_continuity: body-velocity) gives 2.56 (11% low).
+// form (fluid.body_continuity: body-velocity) gives 2.56 (11% low). With the difference form of
+// the pressure gradient next to bodies (fluid.body_pressure_gradient: difference, 2026-12-21)
+// 2.62 and 2.74 (9% and 5% low). The rest of the deficit is not traced; this tank is not
+// settled and rings (AcceleratedSquareFeelsThePotentialFlowAddedMassAtDepth, settled and
+// kinematic, has m_a within 3%).
 TEST(BodyCases, LightSquareGetsThePotentialFlowAddedMass) {
   const fs::path dir = fresh_dir("rising-square");
   run_test_scene("rising-square-2d.yaml", dir);
@@ -78,6 +82,26 @@ TEST(BodyCases, LightSquareGetsThePotentialFlowAddedMass) {
   const double s = 0.05, rho = 1000.0, rho_b = 500.0, g = 9.81;
   const double expected = (rho - rho_b) * g * s * s / (rho_b * s * s + 4.826 * rho * s * s / 4);
   EXPECT_NEAR(a0, expected, 0.2 * expected);
+}
+
+// A square moved sideways at a constant acceleration a, 0.2 m under the surface, must feel the
+// potential flow's m_a a (tests/data/accelerated-square-2d.yaml), and not more as it speeds up.
+// Bound: 5% over 4-15 ms (after the acoustic start, 0.6 ms across the square; the tank's walls
+// and surface change m_a by about 2%). Measured (2026-12-21): 2.3% high over 4-15 ms and 1.5%
+// over 10-15 ms with the difference form next to bodies (sph/pressure_near_bodies.hpp); with
+// the paper's symmetric form (fluid.body_pressure_gradient: symmetric) 16% and 22%, growing: its
+// zeroth-order term, times the hydrostatic pressure, ties the first rows of water to the body.
+TEST(BodyCases, AcceleratedSquareFeelsThePotentialFlowAddedMassAtDepth) {
+  const fs::path dir = fresh_dir("accelerated-square");
+  run_test_scene("accelerated-square-2d.yaml", dir);
+  const Series fx = read_body_column(dir / "bodies.csv", "square", "fx_fluid");
+  const double rho = 1000.0, s = 0.05, a = 2.875;
+  const double expected = -4.754 * rho * (s / 2) * (s / 2) * a;
+  const auto [early, n_early] = mean_where(fx, [](double t) { return t >= 0.004; });
+  const auto [late, n_late] = mean_where(fx, [](double t) { return t >= 0.010; });
+  ASSERT_GT(n_late, 8);
+  EXPECT_NEAR(early, expected, 0.05 * std::abs(expected)) << "over 4-15 ms";
+  EXPECT_NEAR(late, expected, 0.05 * std::abs(expected)) << "over 10-15 ms";
 }
 
 // A body with the density of water, released at rest in still water, stays where it is. The

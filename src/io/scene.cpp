@@ -33,7 +33,7 @@ struct Context {
 FluidSpec read_fluid(const Field& f) {
   f.expect_map({"density", "bulk_modulus", "sound_speed", "artificial_viscosity",
                 "density_diffusion", "kernel", "pressure_gradient_kernel", "body_continuity",
-                "body_mirror_fill", "body_shifting"});
+                "body_mirror_fill", "body_shifting", "body_pressure_gradient"});
   FluidSpec spec;
   spec.density = f["density"].positive_or(spec.density);
   const Field bulk = f["bulk_modulus"], sound = f["sound_speed"];
@@ -72,6 +72,9 @@ FluidSpec read_fluid(const Field& f) {
   }
   if (const Field shifting = f["body_shifting"]; shifting.exists())
     spec.body_shifting = shifting.boolean();
+  if (f["body_pressure_gradient"].exists())
+    spec.body_pressure = f["body_pressure_gradient"].word<BodyPressureKind>(
+        {{"difference", BodyPressureKind::Difference}, {"symmetric", BodyPressureKind::Symmetric}});
   return spec;
 }
 

@@ -89,6 +89,9 @@ Simulation::Simulation(const Scene& scene) {
   k.pressure_gradient_scale = 1.0 / lattice_gradient_consistency(k.pressure, k.dim, k.h, k.dx);
   state_.t = scene.time.start;
   k.body_continuity = body_continuity(scene.fluid.body_continuity);
+  k.body_pressure = scene.fluid.body_pressure == BodyPressureKind::Difference
+                        ? BodyPressureGradient::Difference
+                        : BodyPressureGradient::Symmetric;
 
   build_frontiers();
   build_bodies();
@@ -106,6 +109,9 @@ Simulation::Simulation(const Scene& scene) {
     st.push_back("particle-wall-pressure");
   if (wet) st.push_back("fluid-rates");
   if (wet && model_.walls) st.push_back("semi-analytic-frontiers");
+  model_.body_pressure_difference =
+      bodies && wet && model_.k.body_pressure == BodyPressureGradient::Difference;
+  if (model_.body_pressure_difference) st.push_back("body-pressure-difference");
   if (bodies && wet) st.push_back("body-loads");
   if (state_.contacts) st.push_back("impact-boundary-force");
   st.push_back("integrate");
@@ -551,11 +557,17 @@ void Simulation::evaluate_rates() {
       sources.solids = &state_.solids;
       sources.solid_grid = &state_.solid_grid;
     }
+    if (model_.body_pressure_difference) sources.near_body = &state_.near_body;
     compute_fluid_rates(model_.k, state_.fluid, state_.grid, sources);
   }
   if (model_.walls) {
     StageTimer timer{state_.stage_seconds, "semi-analytic-frontiers"};
-    add_semi_analytic_terms(model_.k, state_.fluid, *model_.walls, state_.diagnostics);
+    add_semi_analytic_terms(model_.k, state_.fluid, *model_.walls, state_.diagnostics,
+                            model_.body_pressure_difference ? &state_.near_body : nullptr);
+  }
+  if (model_.body_pressure_difference) {
+    StageTimer timer{state_.stage_seconds, "body-pressure-difference"};
+    apply_difference_form_near_bodies(model_.k, state_.near_body, state_.fluid);
   }
   if (bodies) {
     StageTimer timer{state_.stage_seconds, "body-loads"};

@@ -181,22 +181,41 @@ template <int Dim>
 }
 #endif
 
+// Whether a body particle (kind 1) lies in the support of (xi, yi, zi), among the solid rows.
+template <int Dim>
+bool sees_a_body(const SolidParticles& s, const std::array<NeighbourGrid::Range, 9>& rows,
+                 int nrows, double xi, double yi, double zi, double support2) {
+  for (int r = 0; r < nrows; ++r)
+    for (std::uint32_t j = rows[r].first; j < rows[r].second; ++j) {
+      if (s.kind[j] != 1) continue;
+      const double dx = xi - s.x[j], dy = Dim == 3 ? yi - s.y[j] : 0.0, dz = zi - s.z[j];
+      if (dx * dx + dy * dy + dz * dz < support2) return true;
+    }
+  return false;
+}
+
 // Sums of one fluid particle over its fluid pairs, without the factor m common to all terms.
 struct PairSums {
   double ax = 0, ay = 0, az = 0, cont = 0, diff = 0;
+  // Next to a body only (pressure_near_bodies.hpp): sum_b grad_a W_ab of the pressure kernel and
+  // sum_b W_ab / rho_b of the base kernel, without the factor m.
+  double gx = 0, gy = 0, gz = 0, share = 0;
 };
 
 template <int Dim, KernelShape Base, KernelShape Press>
 struct FluidPairs {
   // Constants of the pair pass.
   double inv_h, eta2, sig_base, sig_press, two_visc, hx, hy, hz;
+  double sig_w;  // c_d / h^d of the base kernel (its value, for the filled share)
   // Neighbour fields, indexed by sorted particle.
   const double *vx, *vy, *vz, *rho, *inv_rho, *pr2;
 
-  // Adds the pairs of chunk c of particle (vxi.., rhoi, pr2i) to s.
+  // Adds the pairs of chunk c of particle (vxi.., rhoi, pr2i) to s; with Moments, also the
+  // moments of the difference form next to bodies.
+  template <bool Moments>
   void add(PairChunk& c, double vxi, double vyi, double vzi, double rhoi, double pr2i,
            PairSums& s) const {
-    double axi = 0, ayi = 0, azi = 0, cont = 0, diff = 0;
+    double axi = 0, ayi = 0, azi = 0, cont = 0, diff = 0, gxi = 0, gyi = 0, gzi = 0, wi = 0;
     const int n = c.n;
     for (int t = n; t < n + 8; ++t) c.r2[t] = 1.0;
     sqrt_blocks(c.r2, c.r, n);
@@ -207,7 +226,7 @@ struct FluidPairs {
     const double* __restrict rho = this->rho;
     const double* __restrict inv_rho = this->inv_rho;
     const double* __restrict pr2 = this->pr2;
-#pragma omp simd simdlen(8) reduction(+ : axi, ayi, azi, cont, diff)
+#pragma omp simd simdlen(8) reduction(+ : axi, ayi, azi, cont, diff, gxi, gyi, gzi, wi)
     for (int t = 0; t < n; ++t) {
       const std::int32_t j = c.j[t];
       const double dx = c.dx[t], dy = c.dy[t], dz = c.dz[t], r2 = c.r2[t];
@@ -228,8 +247,15 @@ struct FluidPairs {
       axi += f * dx;
       if constexpr (Dim == 3) ayi += f * dy;
       azi += f * dz;
+      if constexpr (Moments) {
+        gxi += fp * dx;
+        if constexpr (Dim == 3) gyi += fp * dy;
+        gzi += fp * dz;
+        wi += inv_rho[j] * Kernel::profile(Base, q);
+      }
     }
     s.ax += axi, s.ay += ayi, s.az += azi, s.cont += cont, s.diff += diff;
+    if constexpr (Moments) s.gx += gxi, s.gy += gyi, s.gz += gzi, s.share += sig_w * wi;
   }
 };
 
@@ -272,12 +298,16 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
                                            k.rho_ref * gx / c2,
                                            k.rho_ref * gy / c2,
                                            k.rho_ref * gz / c2,
+                                           Kernel::norm(Base, Dim) / std::pow(h, Dim),
                                            f.pvx.data(),
                                            f.pvy.data(),
                                            f.pvz.data(),
                                            rho,
                                            inv_rho,
                                            pr2};
+  NearBodyMoments* moments = src.solids ? src.near_body : nullptr;
+  if (moments) moments->reset(n);
+  const double sig_w = pairs.sig_w;
 #pragma omp parallel
   {
     PairChunk chunk;
@@ -288,6 +318,16 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
       const double rhoi = rho[i], pi = p[i];
       PairSums sums;
 
+      std::array<NeighbourGrid::Range, 9> srows;
+      const int ns =
+          src.solids ? src.solid_grid->neighbour_rows_within(xi, yi, zi, support, srows) : 0;
+      const bool near_body = moments && sees_a_body<Dim>(*src.solids, srows, ns, xi, yi, zi,
+                                                         support2);
+      const auto add = [&](PairChunk& c) {
+        near_body ? pairs.template add<true>(c, vxi, vyi, vzi, rhoi, pr2[i], sums)
+                  : pairs.template add<false>(c, vxi, vyi, vzi, rhoi, pr2[i], sums);
+      };
+
       std::array<NeighbourGrid::Range, 9> rows;
       const int nrows = grid.neighbour_rows_within(xi, yi, zi, support, rows);
       chunk.n = 0;
@@ -297,19 +337,20 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
         while (j < last) {
           j = collect_pairs<Dim>(x, y, z, xi, yi, zi, support2, r2_min, j, last, chunk);
           if (chunk.n > kChunk - kLanes) {
-            pairs.add(chunk, vxi, vyi, vzi, rhoi, pr2[i], sums);
+            add(chunk);
             chunk.n = 0;
           }
         }
       }
-      pairs.add(chunk, vxi, vyi, vzi, rhoi, pr2[i], sums);
+      add(chunk);
       double axi = m * sums.ax, ayi = m * sums.ay, azi = m * sums.az;
       double drho = rhoi * m * sums.cont + diffusion * m * sums.diff;
 
+      // The moments of the difference form (pressure_near_bodies.hpp); i itself adds W(0) V_i.
+      double gxi = m * sums.gx, gyi = m * sums.gy, gzi = m * sums.gz;
+      double share = m * sums.share + m * inv_rho[i] * sig_w * Kernel::profile(Base, 0.0);
       if (src.solids) {
         const SolidParticles& s = *src.solids;
-        std::array<NeighbourGrid::Range, 9> srows;
-        const int ns = src.solid_grid->neighbour_rows_within(xi, yi, zi, support, srows);
         for (int r = 0; r < ns; ++r) {
           for (std::uint32_t j = srows[r].first; j < srows[r].second; ++j) {
             const double dx = xi - s.x[j], dy = Dim == 3 ? yi - s.y[j] : 0.0, dz = zi - s.z[j];
@@ -335,6 +376,13 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
             axi += pressure * dx;
             if constexpr (Dim == 3) ayi += pressure * dy;
             azi += pressure * dz;
+            if (near_body) {
+              const double ms = k.rho_ref * vs_fill;
+              gxi += ms * fp * dx;
+              if constexpr (Dim == 3) gyi += ms * fp * dy;
+              gzi += ms * fp * dz;
+              share += vs_fill * sig_w * Kernel::profile(Base, q);
+            }
             const double n_dot_r = -(s.nx[j] * dx + s.ny[j] * dy + s.nz[j] * dz);
             if (body_velocity && s.kind[j] == 1) {
               // eq. (12) in the form of Adami et al. (2012) for moving walls: every body particle
@@ -362,6 +410,11 @@ void rates_kernel(const FluidConstants& k, FluidParticles& f, const NeighbourGri
         }
       }
 
+      if (near_body) {
+        moments->near[i] = 1;
+        moments->gx[i] = gxi, moments->gy[i] = gyi, moments->gz[i] = gzi;
+        moments->share[i] = share;
+      }
       f.ax[i] = axi + gx;
       f.ay[i] = Dim == 3 ? ayi + gy : 0.0;
       f.az[i] = azi + gz;
@@ -409,7 +462,9 @@ double lattice_gradient_consistency(KernelShape shape, int dim, double h, double
 }
 
 void add_semi_analytic_terms(const FluidConstants& k, FluidParticles& f,
-                             const SemiAnalyticWalls& walls, RateDiagnostics& diag) {
+                             const SemiAnalyticWalls& walls, RateDiagnostics& diag,
+                             NearBodyMoments* near_body) {
+  if (near_body && near_body->near.size() != f.size()) near_body = nullptr;
   const std::size_t n = f.size();
   const double visc = k.alpha * k.c * k.h;
   diag.wall_distance.assign(n, std::numeric_limits<double>::infinity());
@@ -431,6 +486,14 @@ void add_semi_analytic_terms(const FluidConstants& k, FluidParticles& f,
     // Frontier term of eq. (1) with fixed walls (u_w = 0): the mirrored normal velocity.
     f.drho[i] -= 2.0 * rho * t.continuity.dot(u);
     diag.wall_distance[i] = t.distance;
+    if (near_body && near_body->near[i]) {
+      // The wall's part of G_a: its zeroth-order term (2 p/rho) grad_p is -2 (p/rho^2) G_a with
+      // G_a = -rho grad_p (pressure_near_bodies.hpp).
+      near_body->gx[i] -= rho * t.grad_p.x();
+      near_body->gy[i] -= rho * t.grad_p.y();
+      near_body->gz[i] -= rho * t.grad_p.z();
+      near_body->share[i] += t.gamma;
+    }
   }
 }
 

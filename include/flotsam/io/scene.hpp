@@ -29,6 +29,10 @@ enum class PressureKernelKind { AntiClustering, Same };
 // the density next to a body in step with where its particles are (README: a translating body
 // keeps its buoyancy, which it loses with the mirrored flow).
 enum class BodyContinuityKind { MirroredFlow, MirroredFlowShepard, OwnVelocity, BodyVelocity };
+// The pressure gradient next to bodies (sph/pressure_near_bodies.hpp): the paper's symmetric
+// eq. (13) (default), whose zeroth-order term ties the first rows of water to the body, or the
+// difference form, exact for a linear pressure whatever the particles' arrangement.
+enum class BodyPressureKind { Symmetric, Difference };
 enum class FrontierKind { SemiAnalytic, Particles };
 // Which side of a frontier's surface holds the fluid: inside a tank, outside an obstacle.
 enum class FluidSide { Inside, Outside };
@@ -52,6 +56,7 @@ struct FluidSpec {
   KernelKind kernel = KernelKind::CubicSpline;
   PressureKernelKind pressure_kernel = PressureKernelKind::AntiClustering;
   BodyContinuityKind body_continuity = BodyContinuityKind::MirroredFlow;
+  BodyPressureKind body_pressure = BodyPressureKind::Symmetric;
   bool body_mirror_fill = false;   // weight body particles by the fluid at their mirror points
   bool body_shifting = false;      // shift the water next to bodies every step (Lind 2012)
 };

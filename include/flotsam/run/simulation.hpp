@@ -72,6 +72,7 @@ struct Model {
   bool bullet_contacts = false;             // impact.model: bullet (Bullet's own contacts)
   bool dry = false;                         // no fluid at all: only bodies and contacts
   bool body_shifting = false;               // fluid.body_shifting, with bodies in water
+  bool body_pressure_difference = false;   // fluid.body_pressure_gradient, with bodies in water
   std::vector<std::string> stages;          // the stages built, in step order
   std::vector<std::string> setup_notes;     // what set-up did (removed particles, timings)
 };
@@ -82,6 +83,7 @@ struct State {
   NeighbourGrid grid;      // fluid particles
   NeighbourGrid solid_grid;
   RateDiagnostics diagnostics;
+  NearBodyMoments near_body;  // of the difference form next to bodies (scratch of the rates)
   double t = 0.0;
   double dt = 0.0;         // of the last step
   double dt_now = 0.0;     // of the step being taken (0 before the first)

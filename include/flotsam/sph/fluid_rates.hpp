@@ -15,7 +15,9 @@
 // where the fluid particle sees s ((x_s - x_a).n_s > 0), and eq. (12) as written elsewhere.
 // F_c is the base kernel's (cubic spline or Wendland), F_p the pressure kernel's (the
 // anti-clustering kernel by default); eta^2 = 0.01 h^2. The rates are evaluated at predicted
-// fields (pvx.., prho, p) and written to ax, ay, az, drho.
+// fields (pvx.., prho, p) and written to ax, ay, az, drho. With fluid.body_pressure_gradient:
+// difference, the pressure term of a particle next to a body is turned into the difference form
+// after the walls' terms (pressure_near_bodies.hpp); the passes here record what it needs.
 #pragma once
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "flotsam/sph/fluid_particles.hpp"
 #include "flotsam/sph/kernels.hpp"
 #include "flotsam/sph/neighbour_grid.hpp"
+#include "flotsam/sph/pressure_near_bodies.hpp"
 #include "flotsam/sph/solid_particles.hpp"
 
 namespace flotsam {
@@ -61,6 +64,7 @@ struct FluidConstants {
   // not scaled.
   double pressure_gradient_scale = 1.0;
   BodyContinuity body_continuity = BodyContinuity::MirrorLinear;
+  BodyPressureGradient body_pressure = BodyPressureGradient::Symmetric;
 
   double pressure_of(double rho) const { return c * c * (rho - rho_ref); }  // eq. (3)
 };
@@ -77,6 +81,9 @@ double lattice_gradient_consistency(KernelShape shape, int dim, double h, double
 struct RateSources {
   const SolidParticles* solids = nullptr;
   const NeighbourGrid* solid_grid = nullptr;  // same geometry as the fluid grid
+  // Where the pass records the moments of the difference form next to bodies
+  // (pressure_near_bodies.hpp); null: none are recorded.
+  NearBodyMoments* near_body = nullptr;
 };
 
 // Per-particle by-products of the rates pass that the watchdog and probes read.
@@ -92,8 +99,11 @@ void compute_fluid_rates(const FluidConstants& k, FluidParticles& f, const Neigh
 // Adds the semi-analytic frontier terms of eq. (1)-(2) (see semi_analytic_DiMonaco2011.hpp)
 // and SPHERA's elastic safety reaction (a particle closer than dx/4 to a wall and approaching
 // it is pushed back: -c^2 ln((h + d - dx/4)/h)/h along the normal); records wall distances.
+// With `near_body`, also adds the walls' share gamma and -rho grad_p to the moments of the
+// particles marked there.
 void add_semi_analytic_terms(const FluidConstants& k, FluidParticles& f,
-                             const SemiAnalyticWalls& walls, RateDiagnostics& diag);
+                             const SemiAnalyticWalls& walls, RateDiagnostics& diag,
+                             NearBodyMoments* near_body = nullptr);
 
 // The pressure p_s of every solid particle from its fluid neighbours, eq. (14), free slip:
 // p_s = sum_a [p_a + rho_a ((g - a_s).n_s)((x_s - x_a).n_s)] W_as V_a / sum_a W_as V_a over

@@ -13,10 +13,16 @@ namespace flotsam {
 
 enum class KernelShape { CubicSpline, AntiClustering, WendlandC2 };
 
+// The fields are fixed at construction: sigma is computed once there, since the pair loops that
+// call w and f would otherwise pay a pow per pair.
 struct Kernel {
-  KernelShape shape = KernelShape::CubicSpline;
-  int dim = 3;
-  double h = 1.0;
+  Kernel() : Kernel(KernelShape::CubicSpline, 3, 1.0) {}
+  Kernel(KernelShape shape_, int dim_, double h_)
+      : shape(shape_), dim(dim_), h(h_), sigma_(norm(shape_, dim_) / std::pow(h_, dim_)) {}
+
+  const KernelShape shape;
+  const int dim;
+  const double h;
 
   // Normalisation c_d (sigma = c_d / h^dim).
   static double norm(KernelShape s, int dim) {
@@ -57,13 +63,16 @@ struct Kernel {
     return 0.0;
   }
 
-  double sigma() const { return norm(shape, dim) / std::pow(h, dim); }
+  double sigma() const { return sigma_; }
   double w(double r) const { return sigma() * profile(shape, r / h); }
   double dw_dr(double r) const { return sigma() / h * profile_derivative(shape, r / h); }
   // (1/r) dW/dr; finite at r = 0 for the cubic spline and Wendland, singular for anti-clustering
   // (its callers always multiply by r).
   double f(double r) const { return dw_dr(r) / r; }
   double support() const { return 2.0 * h; }
+
+ private:
+  double sigma_;
 };
 
 }  // namespace flotsam
