@@ -122,10 +122,12 @@ TEST(BodyCases, NeutralDiscStaysWhereItIsReleasedOnceTheWaterHasSettled) {
 // GM = 8 mm face-up; released at its draft after the water has settled round it (time.settle,
 // which packs the first rows into the lattice's gaps), it must stay within 5 deg of face-up over
 // 1 s (the release rocks it, and SPH noise on a body 12 spacings wide), and float: the fluid's
-// vertical force over the last 0.5 s is its weight within 5%. Measured: 1.3 deg, 9.25 N/m against
-// 9.23 (1.1 deg and 9.30-9.41 N/m before commit 88a1d2d reordered the packing's sums). Before
-// (2026-12-20) its particles lost a column to the mesh's single precision and the block capsized
-// within 0.7 s; with that fixed but no settling it tilts 15 deg.
+// vertical force over the last 0.5 s is its weight within 5%. Measured: 1.6 deg, 9.24 N/m against
+// 9.24 (2026-12-21: set-up takes out the water of its volume and moves the side rows, a quarter
+// spacing off its faces, out to dx/2; left there, it rolled 4.8 deg in 1 s; 1.3 deg with the
+// half-spacing cut; 1.1 deg and 9.30-9.41 N/m before commit 88a1d2d reordered the packing's
+// sums). Before (2026-12-20) its particles lost a column to the mesh's single precision and the
+// block capsized within 0.7 s; with that fixed but no settling it tilts 15 deg.
 TEST(BodyCases, FloatingBlockStaysFaceUp) {
   const fs::path dir = fresh_dir("floating-block");
   run_test_scene("floating-block-2d.yaml", dir);
@@ -202,6 +204,21 @@ TEST(BodyCases, TranslatingSquareKeepsItsBuoyancyWithTheBodyVelocityContinuity) 
                                     [](double t) { return t >= 0.1; });
   ASSERT_GT(n, 20);
   EXPECT_LT(drag, 0.0) << "the water pushes the square along";
+}
+
+// A square held still under water 15 deg off the fluid lattice, once the water has settled round
+// it (0.5 s), feels Archimedes' rho g A = 24.53 N/m within 3% (the square on the lattice gets
+// 24.39, -0.6%; the pressure integration of eq. 7 over body particles at dx/2). Set-up must take
+// out the water of its volume: the half-spacing rule took 120 particles for its 100 cells, and
+// the square felt 28.01 N/m (+14%) (README, "A held body at an angle").
+TEST(BodyCases, SquareHeldAtAnAngleToTheLatticeFeelsArchimedesBuoyancy) {
+  const fs::path dir = fresh_dir("held-tilted-square");
+  run_test_scene("held-tilted-square-2d.yaml", dir);
+  const double buoyancy = 1000.0 * 9.81 * 0.05 * 0.05;
+  const auto [mean, n] = mean_where(read_body_column(dir / "bodies.csv", "square", "fz_fluid"),
+                                    [](double t) { return t >= 0.2; });
+  ASSERT_GT(n, 50);
+  EXPECT_NEAR(mean, buoyancy, 0.03 * buoyancy);
 }
 
 // Free slip: a disc spinning at 2 rad/s (rim speed 0.1 m/s) drags no water and feels no torque.

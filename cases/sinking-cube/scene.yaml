@@ -9,8 +9,11 @@ resolution: {dx: 0.004, h_over_dx: 1.3, body_dx_ratio: 2}
 time: {end: 0.4, cfl: 0.1}
 frontiers:
   - {name: tank, box: {min: [0, 0, 0], max: [0.15, 0.14, 0.16]}}
+# The water: 33 whole rows at dx = 4 mm (132 mm). The lattice's 37 columns stop 2 mm short of
+# x = 0.15 (set-up says so), and the water spreads there to 130.2 mm, the experiment's 131 within
+# a quarter spacing; a block 131 mm high would hold 32 rows, 128 mm after spreading 126.3.
 fluid_blocks:
-  - box: {min: [0, 0, 0], max: [0.15, 0.14, 0.131]}
+  - box: {min: [0, 0, 0], max: [0.15, 0.14, 0.132]}
 bodies:
   - {name: cube, mesh: ../../assets/cube-0.02.obj, density: 2120, position: [0.075, 0.07, 0.131]}
 # The cube reaches the floor just after the data ends (0.40 s); Bullet's contacts hold it there

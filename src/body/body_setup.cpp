@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -12,38 +11,6 @@
 
 namespace flotsam {
 namespace {
-
-bool inside_bounds(const Box& b, const Vec3& p, double margin, int dim) {
-  for (int k = 0; k < 3; ++k) {
-    if (dim == 2 && k == 1) continue;
-    if (p[k] < b.min[k] - margin || p[k] > b.max[k] + margin) return false;
-  }
-  return true;
-}
-
-Vec3 closest_surface_point(const BodyModel& body, const Vec3& p, int dim) {
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 closest = p;
-  auto consider = [&](const Vec3& q) {
-    if (const double d = (q - p).squaredNorm(); d < best) best = d, closest = q;
-  };
-  if (dim == 2) {
-    for (const Segment& s : body.outline) consider(closest_point_on_segment(p, s.a, s.b));
-  } else {
-    for (int t = 0; t < static_cast<int>(body.mesh.triangles.size()); ++t)
-      consider(closest_point_on_triangle(p, body.mesh.corner(t, 0), body.mesh.corner(t, 1),
-                                         body.mesh.corner(t, 2)));
-  }
-  return closest;
-}
-
-double distance_to_surface(const BodyModel& body, const Vec3& p, int dim) {
-  return (closest_surface_point(body, p, dim) - p).norm();
-}
-
-bool body_contains(const BodyModel& body, const Vec3& p, int dim) {
-  return dim == 2 ? contains_2d(body.outline, p) : contains(body.mesh, p);
-}
 
 // Mass properties: the mesh's (uniform density) unless the scene gives mass, density or inertia.
 void set_mass_properties(const BodySpec& spec, int dim, BodyModel& b) {
@@ -114,43 +81,63 @@ void check_overlaps(const Scene& scene, const WallGeometry& walls, const BodySet
 
 }  // namespace
 
-bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim) {
-  if (!inside_bounds(body.bounds, p, margin, dim)) return false;
-  return body_contains(body, p, dim) || distance_to_surface(body, p, dim) < margin;
+bool inside_bounds(const Box& b, const Vec3& p, double margin, int dim) {
+  for (int k = 0; k < 3; ++k) {
+    if (dim == 2 && k == 1) continue;
+    if (p[k] < b.min[k] - margin || p[k] > b.max[k] + margin) return false;
+  }
+  return true;
+}
+
+Vec3 closest_surface_point(const BodyModel& body, const Vec3& p, int dim) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 closest = p;
+  auto consider = [&](const Vec3& q) {
+    if (const double d = (q - p).squaredNorm(); d < best) best = d, closest = q;
+  };
+  if (dim == 2) {
+    for (const Segment& s : body.outline) consider(closest_point_on_segment(p, s.a, s.b));
+  } else {
+    for (int t = 0; t < static_cast<int>(body.mesh.triangles.size()); ++t)
+      consider(closest_point_on_triangle(p, body.mesh.corner(t, 0), body.mesh.corner(t, 1),
+                                         body.mesh.corner(t, 2)));
+  }
+  return closest;
+}
+
+double distance_to_surface(const BodyModel& body, const Vec3& p, int dim) {
+  return (closest_surface_point(body, p, dim) - p).norm();
+}
+
+bool body_contains(const BodyModel& body, const Vec3& p, int dim) {
+  return dim == 2 ? contains_2d(body.outline, p) : contains(body.mesh, p);
 }
 
 void add_to_clearance(const BodyModel& body, const Vec3& p, double dx, int dim,
                       const WaterLevel& level, WaterClearance& clearance) {
-  // A particle of the second row of an aligned face lies at 1.5 dx, give or take round-off:
-  // the band stops just short of it.
-  const double band = (1.5 - 1e-3) * dx;
-  if (!inside_bounds(body.bounds, p, band, dim) || body_contains(body, p, dim)) return;
+  if (!inside_bounds(body.bounds, p, dx, dim) || body_contains(body, p, dim)) return;
   const Vec3 q = closest_surface_point(body, p, dim);
   const double d = (q - p).norm();
-  // Above the water (a body dropped onto it) the gap is air, not water missing.
-  if (d >= band || level.g.dot(q) < level.surface) return;
-  clearance.sum += d;
-  ++clearance.particles;
+  // Above the water (a body dropped onto it) the gap is air, not water.
+  if (d >= dx || level.g.dot(q) < level.surface) return;
+  ++clearance.first_row;
+  // A corner of a face on the cell planes has its diagonal neighbour at 0.71 dx: even.
+  if (std::abs(d - 0.5 * dx) > (0.25 - 1e-3) * dx) ++clearance.uneven;
 }
 
-std::string clearance_note(const BodyModel& body, const WaterClearance& clearance, double dx,
-                           int dim, bool settles) {
-  const double mean = clearance.mean() / dx;
-  // The band holds about one particle per dx^(d-1) of wetted surface.
-  const double missing = std::max(mean - 0.5, 0.0) * static_cast<double>(clearance.particles) *
-                         std::pow(dx, dim) / body.volume;
+std::string clearance_note(const BodyModel& body, const WaterClearance& clearance,
+                           bool settles) {
   std::ostringstream s;
-  s << std::fixed << std::setprecision(2) << "body '" << body.name << "': the water starts "
-    << mean << " dx from its surface on average (0.50 where the fluid lattice meets its faces)";
-  if (!(mean > 0.75 && missing > 0.01)) return s.str();
-  s << "; the water missing round it is " << std::setprecision(0) << 100.0 * missing
-    << "% of its volume";
+  s << "body '" << body.name << "': " << clearance.uneven << " of the " << clearance.first_row
+    << " fluid particles next to it stand a quarter spacing or more off the dx/2 of a face on "
+       "the fluid lattice's cell planes";
+  if (!(clearance.uneven_share() > 0.1)) return s.str();
   if (settles)
-    s << ", and closes in while it is held (time.settle)";
+    s << "; they even out while it is held (time.settle)";
   else
-    s << ": it flows in during the first steps and jolts the body. Let the water settle round "
-         "it first (time.settle), or put its faces on the planes of the fluid lattice's cells "
-         "(a fluid block's corner + k dx) where they are parallel to them";
+    s << ": the water falls in where it stands far, and jolts the body in its first steps. Let "
+         "the water settle round it first (time.settle), or put its faces on the planes of the "
+         "fluid lattice's cells (a fluid block's corner + k dx) where they are parallel to them";
   return s.str();
 }
 

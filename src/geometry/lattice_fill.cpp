@@ -6,12 +6,6 @@
 namespace flotsam {
 namespace {
 
-// Number of lattice cells along an extent; a box whose side is a whole number of spacings
-// (up to rounding) gets exactly that many.
-int cells_along(double extent, double dx) {
-  return std::max(0, static_cast<int>(std::floor(extent / dx + 1e-6)));
-}
-
 template <class Keep>
 std::vector<Vec3> fill_lattice(const LatticeFrame& l, double dx, int dim, Keep keep) {
   std::vector<Vec3> points;
@@ -28,6 +22,10 @@ std::vector<Vec3> fill_lattice(const LatticeFrame& l, double dx, int dim, Keep k
 }
 
 }  // namespace
+
+int cells_along(double extent, double dx) {
+  return std::max(0, static_cast<int>(std::floor(extent / dx + 1e-6)));
+}
 
 std::vector<Vec3> fill_box(const Box& box, double dx, int dim) {
   const Vec3 e = box.max - box.min;

@@ -1,7 +1,10 @@
 #include "flotsam/run/setup_limits.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
+
+#include "flotsam/geometry/lattice_fill.hpp"
 
 namespace flotsam {
 namespace {
@@ -39,6 +42,36 @@ void check_lattice_fits(const Box& bounds, double dx, int dim, double before,
                               number_text(points - before) + " particles, more than the " +
                               number_text(kMaxParticles) +
                               " flotsam can number; raise resolution.dx or shrink the block");
+}
+
+std::string block_shortfall_note(const Box& box, double dx, int dim, const Vec3& g,
+                                 const SourceLocation& where) {
+  static const char* const kAxis[3] = {"x", "y", "z"};
+  std::ostringstream s;
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    const double extent = box.max[a] - box.min[a], cells = extent / dx;
+    const int whole = cells_along(extent, dx);
+    const double lost = extent - whole * dx;
+    if (!(lost > 1e-3 * dx)) continue;
+    // Along gravity the part cell is lost at the top: the block's free surface is lower.
+    const bool height = std::abs(g[a]) > 0.5 * g.norm();
+    const bool top_at_max = g[a] < 0.0;
+    s << (s.tellp() > 0 ? "; " : "") << "its "
+      << (height ? std::string("height") : std::string(kAxis[a]) + " side") << ", "
+      << number_text(extent) << " m, is " << number_text(cells)
+      << " spacings: the lattice fills " << whole << " of them, so ";
+    if (height)
+      s << "its water surface stands " << number_text(lost) << " m below the block's top at "
+        << kAxis[a] << " = " << number_text(top_at_max ? box.max[a] : box.min[a]) << " m";
+    else
+      s << "its water stops " << number_text(lost) << " m short of its face at " << kAxis[a]
+        << " = " << number_text(box.max[a]) << " m";
+  }
+  if (s.tellp() == 0) return "";
+  return "fluid block at " + where.describe() + ", dx = " + number_text(dx) + " m: " + s.str() +
+         ". Make the block's sides whole numbers of spacings (or pick dx to suit them) for the "
+         "water the scene means";
 }
 
 void check_clock_advances(const Scene& scene, double dt) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "flotsam/body/displaced_fluid.hpp"
 #include "flotsam/frontier/particle_wall_Adami2012.hpp"
 #include "flotsam/geometry/lattice_fill.hpp"
 #include "flotsam/geometry/mesh_import.hpp"
@@ -431,6 +432,9 @@ void Simulation::build_fluid() {
     if (block.box) {
       check_lattice_fits(*block.box, k.dx, k.dim, next_id, block.where);
       points = fill_box(*block.box, k.dx, k.dim);
+      if (std::string note = block_shortfall_note(*block.box, k.dx, k.dim, k.g, block.where);
+          !note.empty())
+        model_.setup_notes.push_back(std::move(note));
     } else {
       TriangleMesh mesh = import_checked_mesh(*block.mesh, block.where, /*allow_open=*/false);
       place_mesh(mesh, block.scale, block.orientation, block.position);
@@ -438,9 +442,7 @@ void Simulation::build_fluid() {
       points = fill_mesh(mesh, k.dx, k.dim);
     }
     // Keep only particles inside the fluid region: a block may overlap a wall or an obstacle.
-    std::vector<Vec3> kept;
-    kept.reserve(points.size());
-    for (const Vec3& p : points) {
+    auto in_fluid_region = [&](const Vec3& p) {
       bool inside = true;
       WallTerms t;
       if (model_.walls && model_.walls->terms(p, t))
@@ -448,14 +450,31 @@ void Simulation::build_fluid() {
       else if (model_.walls)
         inside = nearest_wall(sa, p).distance > 0.0;
       if (inside && !pw.faces.empty()) inside = nearest_wall(pw, p).distance > 0.25 * k.dx;
-      // METHOD.md section 3: fluid inside a body or nearer its surface than dx/2 goes (a
-      // particle exactly dx/2 away, as on a lattice aligned with a face, stays).
-      for (const BodyModel& b : model_.bodies.bodies) {
-        if (!inside) break;
-        if (body_excludes(b, p, (0.5 - 1e-6) * k.dx, k.dim)) inside = false, ++displaced;
+      return inside;
+    };
+    std::vector<Vec3> in_region;
+    in_region.reserve(points.size());
+    for (const Vec3& p : points)
+      if (in_fluid_region(p)) in_region.push_back(p);
+    // Each body takes out as much water as its volume in the block, and moves the rows it keeps
+    // nearer than dx/2 out to dx/2 (displaced_fluid.hpp); one moved towards a wall may have to
+    // go.
+    const std::vector<Vec3> lattice = in_region;
+    std::vector<char> taken(in_region.size(), 0);
+    for (const BodyModel& b : model_.bodies.bodies)
+      displace_fluid(b, in_region, k.dx, k.dim, taken);
+    std::vector<Vec3> kept;
+    kept.reserve(in_region.size());
+    long off_region = 0;
+    for (std::size_t i = 0; i < in_region.size(); ++i) {
+      if (taken[i]) continue;
+      if (in_region[i] != lattice[i] && !in_fluid_region(in_region[i])) {
+        ++off_region;
+        continue;
       }
-      if (inside) kept.push_back(p);
+      kept.push_back(in_region[i]);
     }
+    displaced += static_cast<long>(in_region.size() - kept.size()) - off_region;
     removed += static_cast<long>(points.size() - kept.size());
     if (kept.empty())
       throw InputError(block.where,
@@ -487,12 +506,13 @@ void Simulation::build_fluid() {
                                  " fluid particles removed: inside or too close to a frontier");
   if (displaced > 0)
     model_.setup_notes.push_back(std::to_string(displaced) +
-                                 " fluid particles removed: inside or too close to a body");
+                                 " fluid particles taken out for the bodies: the water of their "
+                                 "volume");
   const bool settles = scene.time.settle > 0.0;
   for (std::size_t b = 0; b < clearance.size(); ++b)
-    if (clearance[b].particles > 0)
+    if (clearance[b].first_row > 0)
       model_.setup_notes.push_back(
-          clearance_note(model_.bodies.bodies[b], clearance[b], k.dx, k.dim, settles));
+          clearance_note(model_.bodies.bodies[b], clearance[b], settles));
 }
 
 void Simulation::sort_particles() {

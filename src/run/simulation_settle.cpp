@@ -1,13 +1,14 @@
 // time.settle: the fluid relaxes around bodies held still before the clock starts.
 //
-// Why: the fluid is set up on a lattice, cut where a body is. Round a face that is not aligned
-// with the lattice (a disc, a tilted cube, a wedge's flank) the cut leaves gaps of up to a
-// spacing, and the first row of water falls into them, compressed, before the pressure of
-// eq. (13) holds it. That skin relaxes slowly: a disc of radius 0.05 m held 0.2 m deep in 2D
-// (dx = 0.005 m) felt 93 N/m in its first 0.1 s where Archimedes gives 77, and 77.5 only after
-// 0.9 s; released at once with the density of water it rose 0.21 m in 0.7 s and broke the
-// surface, where after 1 s of settling it moved 12 mm and stopped. An experiment starts from
-// still water round a body at rest: settling is how the set-up gets there.
+// Why: the fluid is set up on a lattice, cut where a body is (displaced_fluid.hpp). Round a face
+// that is not on the lattice's cell planes (a disc, a tilted cube, a wedge's flank) the first
+// row stands from dx/2 to a spacing off it, where dx/2 is even, and the water falls in,
+// compressed, where it stands far, before the pressure of eq. (13) holds it. That skin relaxes
+// slowly: a disc of radius 0.05 m held 0.2 m deep in 2D (dx = 0.005 m) felt 93 N/m in its
+// first 0.1 s where Archimedes gives 77, and 77.5 only after 0.9 s; released at once with the
+// density of water it rose 0.21 m in 0.7 s and broke the surface, where after 1 s of settling it
+// moved 12 mm and stopped (measured with the earlier half-spacing cut). An experiment starts
+// from still water round a body at rest: settling is how the set-up gets there.
 #include <algorithm>
 #include <cmath>
 
@@ -88,12 +89,13 @@ void Simulation::damp_settling() {
 // Why: damping alone ends in the wrong still state. With continuity density the water does not
 // see a gap as lower pressure; the first row stops short of it where a raised pressure balances
 // the missing share of its support, and that pressure reaches the body through eq. (14). A
-// 49 x 24 mm block of density 800.52 floating at its draft (2D, dx = 2 mm; gaps of 1.25 dx at
-// its sides and 0.9 dx under it, where dx/2 is right; stable face-up, GM = 8 mm) and held felt
-// 12.6 N/m against its weight of 9.23 without settling, and tilted 15 deg within 1 s once free;
-// after 0.2 s of settling with this packing it felt 11.7 N/m and stayed within 1.3 deg (it rose
-// 2-5 mm: the packing takes away only part of the raised pressure). Aligned with the lattice the
-// same body floats within 0.15 deg without any of this.
+// 49 x 24 mm block of density 800.52 held at its floating draft (2D, dx = 2 mm; its sides a
+// quarter spacing off the cell planes, its bottom 0.4; stable face-up, GM = 8 mm) feels, over
+// 0.3 s, 12.1 N/m against its weight of 9.24 without settling and 10.2 N/m after 0.2 s of
+// settling with this packing (13.3 and 11.5 with the earlier half-spacing cut): the packing
+// takes away only part of the raised pressure, since evening the rows of a face parallel to the
+// lattice needs the water to slide along it. Aligned with the lattice the same body floats
+// within 0.15 deg without any of this.
 // Near a free surface the air also lowers C: there the shift keeps no upward part (still water's
 // surface is level; the rise would lift the surface rows off), but may still move the water
 // sideways into a gap at the waterline.

@@ -1,7 +1,8 @@
 # A 0.05 m square held still, 15 deg from the fluid lattice, its top 0.019 m under the surface
 # of a 0.2 m wide, 0.1 m deep pool (2D), after the water has settled round it. Archimedes: rho g
 # A = 24.53 N/m up, and no moment. It reproduces the README's "A held body at an angle to the
-# fluid lattice": no test asserts it yet, since the coupling gives 11-14% too much (see there).
+# fluid lattice", and BodyCases.SquareHeldAtAnAngleToTheLatticeFeelsArchimedesBuoyancy asserts it
+# (the half-spacing removal of METHOD.md gave 14% too much).
 # Vary the angle with --set bodies.0.orientation.angle=..., the depth with bodies.0.position.
 name: held-tilted-square-2d
 dimensions: 2

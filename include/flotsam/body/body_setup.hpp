@@ -57,19 +57,28 @@ struct BodySetup {
 // the other body it overlaps).
 BodySetup build_bodies(const Scene& scene, const WallGeometry& walls, double depth);
 
-// True when p lies inside the body or nearer its surface than `margin` (set-up: the fluid
-// particles a body displaces).
-bool body_excludes(const BodyModel& body, const Vec3& p, double margin, int dim);
+// True when p lies within `margin` of the box (2D: in x and z only).
+bool inside_bounds(const Box& b, const Vec3& p, double margin, int dim);
+// True when p lies inside the body (2D: inside its y = 0 outline).
+bool body_contains(const BodyModel& body, const Vec3& p, int dim);
+// The point of the body's surface (2D: of its outline) nearest p, and its distance from p.
+Vec3 closest_surface_point(const BodyModel& body, const Vec3& p, int dim);
+double distance_to_surface(const BodyModel& body, const Vec3& p, int dim);
 
-// The water's clearance from a body at set-up: the mean distance to its surface of the fluid
-// particles outside it and within 1.5 dx of it. It is dx/2 where the fluid lattice meets a face
-// (the removal rule's), up to 1.5 dx where a face misses a lattice plane by a hair, and about dx
-// along a face at an angle to the lattice. What lies beyond dx/2 is water missing round the
-// body: the water closes that gap in the first steps and jolts the body.
+// The water's first row round a body at set-up: the fluid particles outside it and within a
+// spacing of its surface. Where the faces lie on the planes of the lattice's cells it stands
+// dx/2 off them; where they miss the planes or lie at an angle to them, set-up takes out the
+// water of the body's volume and moves what it keeps nearer than dx/2 out to dx/2
+// (displaced_fluid.hpp), and the row stands from dx/2 to dx off, farther on some faces than on
+// others. Let go at once, the body is pushed off where the water stands far (it falls in,
+// compressed): a 0.05 m square (2D, dx = 0.005 m) moved 0.4 dx off the cell planes rose at
+// 0.65 m/s after 0.1 s instead of 0.11. The settling of time.settle evens the row out.
 struct WaterClearance {
-  double sum = 0.0;  // m
-  long particles = 0;
-  double mean() const { return particles > 0 ? sum / static_cast<double>(particles) : 0.0; }
+  long first_row = 0;
+  long uneven = 0;  // of them, a quarter spacing or more off dx/2
+  double uneven_share() const {
+    return first_row > 0 ? static_cast<double>(uneven) / static_cast<double>(first_row) : 0.0;
+  }
 };
 // The free surface of a fluid block at set-up: the points x with g.x = surface (g.x grows with
 // depth).
@@ -80,11 +89,10 @@ struct WaterLevel {
 // Adds fluid particle p, when its nearest point on the body lies under `level`.
 void add_to_clearance(const BodyModel& body, const Vec3& p, double dx, int dim,
                       const WaterLevel& level, WaterClearance& clearance);
-// The set-up note on it. Where it exceeds dx/2 by more than a quarter spacing and the water
-// missing, (mean - dx/2) dx^(d-1) per particle, exceeds 1% of the body's volume, the note says
-// so, and what to do unless the scene `settles` (time.settle) already.
-std::string clearance_note(const BodyModel& body, const WaterClearance& clearance, double dx,
-                           int dim, bool settles);
+// The set-up note on it. Where more than a tenth of the first row is uneven, the note says so,
+// and what to do unless the scene `settles` (time.settle) already.
+std::string clearance_note(const BodyModel& body, const WaterClearance& clearance,
+                           bool settles);
 
 // How deep p (in the body's set-up frame) lies inside the body: its distance to the surface when
 // inside, 0 outside (the watchdog: a fluid particle deep inside a body went through it).

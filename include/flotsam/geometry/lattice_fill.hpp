@@ -12,6 +12,9 @@
 namespace flotsam {
 
 std::vector<Vec3> fill_box(const Box& box, double dx, int dim);
+// The whole cells of spacing dx along an extent: a side that is a whole number of spacings (up
+// to rounding) gets exactly that many, any other loses its last part cell.
+int cells_along(double extent, double dx);
 
 // The cells a mesh's lattice covers, anchored at its bounding box's minimum (water on a floor or
 // against a wall starts half a spacing from it): points origin + (i + 1/2) dx for 0 <= i < n[a]

@@ -3,6 +3,7 @@
 // naming the key), not a bad_alloc, an integer overflow or a run that never advances.
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "flotsam/core/errors.hpp"
 #include "flotsam/io/scene.hpp"
@@ -22,6 +23,14 @@ void check_grid_fits(const Scene& scene, const Box& domain, double cell);
 // InputError at `where` (the block).
 void check_lattice_fits(const Box& bounds, double dx, int dim, double before,
                         const SourceLocation& where);
+
+// What a box fluid block loses to its lattice: cell-centred, the lattice fills only whole cells,
+// so a side that is not a whole number of spacings ends short of the block's face, and the water
+// with it (a 131 mm deep block at dx = 4 mm holds 32 rows: its surface is 128 mm high). Returns
+// the set-up note that says so at `where` (the block), naming the side and how much water is
+// missing, or "" where every side is whole. `g` tells the height from the other sides.
+std::string block_shortfall_note(const Box& box, double dx, int dim, const Vec3& g,
+                                 const SourceLocation& where);
 
 // A step of dt at t = time.start must move the clock (t + dt > t in doubles); past about 1e16
 // steps of dt it does not, and the run would never end. Throws InputError naming time.start.
