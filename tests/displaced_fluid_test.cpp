@@ -87,7 +87,7 @@ TEST(DisplacedFluid, ASquareAtAnyAngleTakesOutItsAreaInParticles) {
         if (d.taken[i])
           EXPECT_LT(s, std::sqrt(0.5)) << degrees << " deg";
         else
-          EXPECT_GE(s, -0.25) << degrees << " deg";
+          EXPECT_GE(s, 0.5 - 1e-9) << degrees << " deg";
       }
     }
   }
