@@ -53,16 +53,19 @@ BodyModel disc(const Vec3& centre, double r, int sides) {
 
 struct Displaced {
   std::vector<Vec3> points;
-  std::vector<char> taken;
-  long count() const { return static_cast<long>(std::count(taken.begin(), taken.end(), 1)); }
+  std::vector<Fate> fate;
+  bool taken(std::size_t i) const { return fate[i] == Fate::taken; }
+  long count() const {
+    return static_cast<long>(std::count(fate.begin(), fate.end(), Fate::taken));
+  }
 };
 
 // The lattice of the 0.2 x 0.2 m block at the origin, and what `body` takes of it.
 Displaced displace(const BodyModel& body, double top = 0.2) {
   Displaced d;
   d.points = fill_box(Box{Vec3(0, 0, 0), Vec3(0.2, 0, top)}, kDx, 2);
-  d.taken.assign(d.points.size(), 0);
-  displace_fluid(body, d.points, kDx, 2, d.taken);
+  d.fate.assign(d.points.size(), Fate::kept);
+  displace_fluid(body, d.points, kDx, 2, d.fate);
   return d;
 }
 
@@ -84,7 +87,7 @@ TEST(DisplacedFluid, ASquareAtAnyAngleTakesOutItsAreaInParticles) {
       EXPECT_EQ(d.count(), 100) << degrees << " deg at " << centre.transpose();
       for (std::size_t i = 0; i < d.points.size(); ++i) {
         const double s = depth(body, d.points[i]);
-        if (d.taken[i])
+        if (d.taken(i))
           EXPECT_LT(s, std::sqrt(0.5)) << degrees << " deg";
         else
           EXPECT_GE(s, 0.5 - 1e-9) << degrees << " deg";
@@ -100,7 +103,7 @@ TEST(DisplacedFluid, FacesOnTheCellPlanesTakeOutExactlyTheParticlesInside) {
   const Displaced d = displace(body);
   const std::vector<Vec3> lattice = fill_box(Box{Vec3(0, 0, 0), Vec3(0.2, 0, 0.2)}, kDx, 2);
   for (std::size_t i = 0; i < d.points.size(); ++i) {
-    EXPECT_EQ(d.taken[i] != 0, body_contains(body, d.points[i], 2)) << d.points[i].transpose();
+    EXPECT_EQ(d.taken(i), body_contains(body, d.points[i], 2)) << d.points[i].transpose();
     EXPECT_EQ(d.points[i], lattice[i]);
   }
 }
@@ -115,7 +118,7 @@ TEST(DisplacedFluid, APartRowIsTakenInMirrorPairsSpreadAlongTheFace) {
   const Displaced d = displace(body);
   std::vector<double> column;
   for (std::size_t i = 0; i < d.points.size(); ++i)
-    if (d.taken[i] && !body_contains(body, d.points[i], 2)) {
+    if (d.taken(i) && !body_contains(body, d.points[i], 2)) {
       EXPECT_NEAR(d.points[i].x(), 0.075 + 10.5 * kDx, 1e-9);
       column.push_back(d.points[i].z());
     }
@@ -129,7 +132,7 @@ TEST(DisplacedFluid, APartRowIsTakenInMirrorPairsSpreadAlongTheFace) {
   // The rest of the column, a quarter spacing off the face, is moved out to dx/2.
   long moved = 0;
   for (std::size_t i = 0; i < d.points.size(); ++i)
-    if (!d.taken[i] && std::abs(d.points[i].z() - 0.1) < 0.025 &&
+    if (!d.taken(i) && std::abs(d.points[i].z() - 0.1) < 0.025 &&
         std::abs(d.points[i].x() - (0.075 + 10.75 * kDx)) < 1e-9)
       ++moved;
   EXPECT_EQ(moved, 10 - static_cast<long>(column.size()));
@@ -146,7 +149,7 @@ TEST(DisplacedFluid, ADiscCentredOnTheLatticeTakesOutSymmetricWater) {
   EXPECT_NEAR(static_cast<double>(d.count()), area / (kDx * kDx), 4.0);
   Vec3 moment = Vec3::Zero();
   for (std::size_t i = 0; i < d.points.size(); ++i)
-    if (d.taken[i]) moment += d.points[i] - centre;
+    if (d.taken(i)) moment += d.points[i] - centre;
   EXPECT_NEAR(moment.x(), 0.0, 1e-9);
   EXPECT_NEAR(moment.z(), 0.0, 1e-9);
 }

@@ -45,13 +45,14 @@ double inside_share(const BodyModel& body, const Vec3& p, double dx, int dim) {
 }
 
 void displace_fluid(const BodyModel& body, std::vector<Vec3>& points, double dx, int dim,
-                    std::vector<char>& displaced) {
+                    std::vector<Fate>& fate) {
   // Beyond half a cell's diagonal from the surface a cell lies wholly on one side of it.
   const double reach = 0.5 * std::sqrt(static_cast<double>(dim)) * dx;
   struct Candidate {
     double depth;  // signed distance to the surface, negative inside, in units of 1e-6 dx
     double key;
     std::size_t index;
+    Vec3 surface;  // the nearest point of the body's surface
   };
   std::vector<Candidate> band;
   double wet_cells = 0.0;  // the body's volume inside this block, in cells
@@ -59,23 +60,24 @@ void displace_fluid(const BodyModel& body, std::vector<Vec3>& points, double dx,
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i];
     if (!inside_bounds(body.bounds, p, reach, dim)) continue;
-    const double distance = distance_to_surface(body, p, dim);
+    const Vec3 q = closest_surface_point(body, p, dim);
+    const double distance = (p - q).norm();
     const double depth = body_contains(body, p, dim) ? -distance : distance;
     if (depth >= reach) continue;
     if (depth <= -reach) {
       wet_cells += 1.0;
       ++taken;
-      displaced[i] = 1;
+      fate[i] = Fate::taken;
       continue;
     }
     wet_cells += inside_share(body, p, dx, dim);
-    if (displaced[i]) {  // another body's: its volume is out already
+    if (fate[i] == Fate::taken) {  // another body's: its volume is out already
       ++taken;
       continue;
     }
     // Depths equal to 1e-6 dx tie: a row on a face parallel to the lattice, or a ring round a
     // body centred on the lattice's symmetry, up to round-off.
-    band.push_back({std::round(depth / (1e-6 * dx)), mirror_key(p, body.centre, dx), i});
+    band.push_back({std::round(depth / (1e-6 * dx)), mirror_key(p, body.centre, dx), i, q});
   }
   auto order = [](const Candidate& c) { return std::tie(c.depth, c.key, c.index); };
   std::sort(band.begin(), band.end(),
@@ -97,7 +99,7 @@ void displace_fluid(const BodyModel& body, std::vector<Vec3>& points, double dx,
     if (left_one && depth != left_depth) break;
     const auto group = static_cast<long>(last - first);
     if (depth < deepest_kept || taken + group - wanted <= wanted - taken) {
-      for (std::size_t j = first; j < last; ++j) displaced[band[j].index] = 1;
+      for (std::size_t j = first; j < last; ++j) fate[band[j].index] = Fate::taken;
       taken += group;
     } else {
       left_one = true;
@@ -113,12 +115,13 @@ void displace_fluid(const BodyModel& body, std::vector<Vec3>& points, double dx,
   // quarter spacing off the cell planes) stays within 1.6 deg of face-up with these rows moved
   // out, and rolls 4.8 deg in 1 s with them left.
   for (const Candidate& c : band) {
-    if (displaced[c.index] || !(c.depth < 0.5e6)) continue;  // 0.5e6: dx/2 in 1e-6 dx
+    if (fate[c.index] == Fate::taken || !(c.depth < 0.5e6)) continue;  // 0.5e6: dx/2 in 1e-6 dx
     Vec3& p = points[c.index];
-    const Vec3 q = closest_surface_point(body, p, dim);
+    const Vec3& q = c.surface;
     const double d = (p - q).norm();
     if (d == 0.0) continue;  // on the surface: no normal to go along
     p = q + (0.5 * dx / d) * (c.depth < 0.0 ? q - p : p - q);
+    fate[c.index] = Fate::moved;
   }
 }
 

@@ -459,16 +459,15 @@ void Simulation::build_fluid() {
     // Each body takes out as much water as its volume in the block, and moves the rows it keeps
     // nearer than dx/2 out to dx/2 (displaced_fluid.hpp); one moved towards a wall may have to
     // go.
-    const std::vector<Vec3> lattice = in_region;
-    std::vector<char> taken(in_region.size(), 0);
+    std::vector<Fate> fate(in_region.size(), Fate::kept);
     for (const BodyModel& b : model_.bodies.bodies)
-      displace_fluid(b, in_region, k.dx, k.dim, taken);
+      displace_fluid(b, in_region, k.dx, k.dim, fate);
     std::vector<Vec3> kept;
     kept.reserve(in_region.size());
     long off_region = 0;
     for (std::size_t i = 0; i < in_region.size(); ++i) {
-      if (taken[i]) continue;
-      if (in_region[i] != lattice[i] && !in_fluid_region(in_region[i])) {
+      if (fate[i] == Fate::taken) continue;
+      if (fate[i] == Fate::moved && !in_fluid_region(in_region[i])) {
         ++off_region;
         continue;
       }

@@ -21,16 +21,23 @@
 
 namespace flotsam {
 
-// Marks in `displaced` (one per point, same order) the points of one fluid block's lattice
-// (spacing dx) that `body` displaces: round(sum of the cells' inside shares) of them, the
+// What set-up does with a point of a fluid block's lattice.
+enum class Fate : char {
+  kept,   // where the lattice put it
+  taken,  // displaced by a body
+  moved,  // kept, moved out to dx/2 off a body (it may now be too near a frontier)
+};
+
+// Sets in `fate` (one per point, same order) the points of one fluid block's lattice (spacing
+// dx) that `body` displaces: round(sum of the cells' inside shares) of them, the
 // deepest inside the body first. Points at the same depth that are mirror images of one another
 // about the body's centre go or stay together (symmetric water for a body placed symmetrically
 // on the lattice), and a part of a tied row is spread along it. A point that the count keeps
 // nearer the surface than dx/2, or inside the body (never deeper than a quarter spacing), is
-// moved to dx/2 off the surface. A point already marked (by another body) stays marked; none
+// moved to dx/2 off the surface (Fate::moved). A point another body took stays taken; none
 // farther than half a cell's diagonal outside the body is taken.
 void displace_fluid(const BodyModel& body, std::vector<Vec3>& points, double dx, int dim,
-                    std::vector<char>& displaced);
+                    std::vector<Fate>& fate);
 
 // The share of the lattice cell of side dx centred on p that lies inside the body, sampled on
 // 8^2 points (2D) or 4^3 (3D).
