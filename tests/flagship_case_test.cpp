@@ -10,6 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "case_runner.hpp"
 #include "flotsam/run/body_events.hpp"
@@ -44,6 +48,45 @@ TEST(FlagshipCase, TheFlowPicksUpTheCubeOnTimeAndCarriesItDownstreamWithEitherIm
     ASSERT_FALSE(gate.empty());
     EXPECT_NEAR(gate.back().second, 0.2 + 0.11 * (gate.back().first - 2.0), 1e-6) << model;
   }
+}
+
+// The case's start_ensemble.py, as its README runs it, at the coarsest level and only to 3.45 s:
+// each start y is the cube's first position in its run, and each run picks the cube up inside the
+// account's window (3.0-3.4 s), the one event this short run reaches whatever the start.
+TEST(FlagshipCase, TheStartEnsembleRunsEachStartAndCollatesItsEvents) {
+  if (std::system("/usr/bin/python3 -c '' 2>/dev/null") != 0) GTEST_SKIP() << "no python3";
+  const fs::path dir = fresh_dir("flagship-ensemble");
+  fs::create_directories(dir);
+  const fs::path script = kSource / "cases" / "dam-break-floating-cube" / "start_ensemble.py";
+  const std::string command = "/usr/bin/python3 " + script.string() + " --flotsam " +
+                              FLOTSAM_BINARY + " -o " + dir.string() +
+                              " --y 0.309 0.311 --models bullet --set resolution.dx=0.025"
+                              " --set time.end=3.45 --set output.fields=false > " +
+                              (dir / "ensemble.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << (dir / "ensemble.log").string();
+  for (const double y : {0.309, 0.311}) {
+    char run[32];
+    std::snprintf(run, sizeof run, "bullet-y%.4f", y);
+    const auto ys = read_body_column(dir / run / "bodies.csv", "cube", "y");
+    ASSERT_FALSE(ys.empty()) << run;
+    EXPECT_NEAR(ys.front().second, y, 1e-9) << run;
+  }
+  std::ifstream in(dir / "ensemble.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "model,y,event,reference_s,run_s,error_s");
+  int starts = 0, rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.rfind("bullet,", 0) != 0 || line.find(",starts-moving,") == std::string::npos)
+      continue;
+    const double t = std::stod(line.substr(line.rfind(',', line.rfind(',') - 1) + 1));
+    EXPECT_GE(t, 3.0) << line;
+    EXPECT_LE(t, 3.4) << line;
+    ++starts;
+  }
+  EXPECT_EQ(starts, 2);
+  EXPECT_EQ(rows, 10);  // two runs, the scene's five events each
 }
 
 }  // namespace

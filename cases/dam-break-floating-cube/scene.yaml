@@ -50,4 +50,6 @@ validation:
     - {name: reaches-obstacle-2, when: reaches, frontier: obstacle-2, distance: 0.01}
     - {name: leaves-obstacle-2, when: moves, axis: y, distance: 0.03}
     - {name: passes-obstacle-2, when: crosses, axis: x, value: 2.95}
-    - {name: moves-back, when: turns-back, axis: x, distance: 0.03}
+    # carried back upstream of obstacle 2 by the main flow: the start of the retreat that takes it
+    # back past x = 2.95, not a drift back into the obstacle's lee that ends in another advance
+    - {name: moves-back, when: turns-back, axis: x, distance: 0.03, value: 2.95}

@@ -278,6 +278,11 @@ BodyEventSpec read_body_event(const Field& f, const std::vector<FrontierSpec>& f
   } else {
     if (!f["distance"].exists()) f.fail(event + " needs a 'distance' [m]");
     e.distance = f["distance"].positive();
+    if (f["value"].exists()) {
+      if (e.when != BodyEventKind::TurnsBack)
+        f["value"].fail("only crosses and turns-back take a 'value'");
+      e.value = f["value"].number();
+    }
   }
   if (e.when == BodyEventKind::Reaches) {
     if (!f["frontier"].exists()) f.fail(event + " needs the 'frontier' it reaches");

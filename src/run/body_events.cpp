@@ -70,9 +70,54 @@ double gap(const BodyModel& body, const BodyTrack& track, std::size_t k,
   return nearest;
 }
 
+// turns-back with a value: the row where the retreat began that brought the body back `distance`
+// short of the value after it had gone `distance` beyond it (the band keeps a body that hovers at
+// the value from counting). Scanning back from that return, the retreat began at the highest
+// point met before the coordinate stands `distance` below it: a body drawn back into an
+// obstacle's lee and then carried on again turned there, but did not start back.
+std::size_t start_of_return(const BodyEventSpec& e, const BodyTrack& track, std::size_t from) {
+  const std::size_t n = track.t.size();
+  auto along = [&](std::size_t k) { return track.x[k][e.axis]; };
+  double farthest = along(from);
+  std::size_t back = n;
+  for (std::size_t k = from; k < n && back == n; ++k) {
+    farthest = std::max(farthest, along(k));
+    if (farthest >= *e.value + e.distance && along(k) <= *e.value - e.distance) back = k;
+  }
+  if (back == n) return n;
+  std::size_t highest = back;
+  for (std::size_t k = back; k-- > from;) {
+    if (along(k) > along(highest)) highest = k;
+    if (along(k) <= along(highest) - e.distance) break;
+  }
+  return highest;
+}
+
+// How a body touches a frontier in the run: its mesh within the event's distance, or, under the
+// paper's impact model, a surface particle within the 2h over which eq. (18) pushes it off. That
+// model keeps the surfaces up to 2h apart while it acts, so the mesh alone would miss a contact
+// that threw the body back.
+struct Contact {
+  const BodyModel& body;
+  const BodyParticleModel& particles;
+  const WallGeometry& walls;
+  double force_reach = 0.0;  // 2h under the paper's model, 0 under Bullet's or none
+
+  bool at(const BodyTrack& track, std::size_t k, double distance) const {
+    if (gap(body, track, k, walls) <= distance) return true;
+    if (force_reach <= 0.0) return false;
+    const Mat3 turn = track.q[k].toRotationMatrix();
+    for (std::uint32_t i = body.first; i < body.first + body.count; ++i)
+      if (particles.area[i] > 0.0 &&
+          nearest_wall(walls, track.x[k] + turn * particles.offset[i]).distance <= force_reach)
+        return true;
+    return false;
+  }
+};
+
 // The row index of the event, searched from row `from` on (track.t.size(): never).
 std::size_t find_event(const BodyEventSpec& e, const BodyTrack& track, std::size_t from,
-                       const BodyModel& body, const WallGeometry* walls) {
+                       const Contact& contact) {
   const std::size_t n = track.t.size();
   if (from >= n) return n;
   const Vec3 origin = track.x[from];
@@ -86,15 +131,16 @@ std::size_t find_event(const BodyEventSpec& e, const BodyTrack& track, std::size
       return n;
     case BodyEventKind::Reaches:
       for (std::size_t k = from; k < n; ++k)
-        if (gap(body, track, k, *walls) <= e.distance) return k;
+        if (contact.at(track, k, e.distance)) return k;
       return n;
     case BodyEventKind::Crosses: {
-      const double side = along(from) - e.value;
+      const double side = along(from) - *e.value;
       for (std::size_t k = from + 1; k < n; ++k)
-        if ((along(k) - e.value) * side <= 0.0 && along(k) != along(from)) return k;
+        if ((along(k) - *e.value) * side <= 0.0 && along(k) != along(from)) return k;
       return n;
     }
     case BodyEventKind::TurnsBack: {
+      if (e.value) return start_of_return(e, track, from);
       std::size_t highest = from;
       for (std::size_t k = from; k < n; ++k) {
         if (along(k) > along(highest)) highest = k;
@@ -133,6 +179,8 @@ std::vector<TimedEvent> time_events(const Scene& scene, const LoadedRun& run) {
   if (model == run.setup.bodies.end())
     throw InputError(SourceLocation{scene.file.string(), 0, 0, "validation.body"},
                      "the scene has no body '" + v.body + "'");
+  const double force_reach =
+      scene.impact.model == ImpactModel::BoundaryForce ? 2.0 * scene.h() : 0.0;
   std::vector<TimedEvent> out;
   std::size_t from = 0;
   for (const BodyEventSpec& e : v.events) {
@@ -141,7 +189,7 @@ std::vector<TimedEvent> time_events(const Scene& scene, const LoadedRun& run) {
     const WallGeometry target = e.when == BodyEventKind::Reaches
                                     ? frontier_faces(scene, run.walls, e.frontier)
                                     : WallGeometry{};
-    from = find_event(e, track, from, *model, &target);
+    from = find_event(e, track, from, Contact{*model, run.setup.particles, target, force_reach});
     if (from < track.t.size()) timed.run_s = track.t[from];
     out.push_back(timed);
   }

@@ -167,17 +167,21 @@ struct WatchdogSpec {
 // looked for after the previous event of the list (the first: from the start):
 //  - moves: the centre has gone `distance` from where it was at the previous event (along `axis`
 //    only, when one is given);
-//  - reaches: a vertex of the body's mesh comes within `distance` of frontier `frontier`;
+//  - reaches: a vertex of the body's mesh comes within `distance` of frontier `frontier`, or,
+//    under the paper's impact model, a surface particle comes within the 2h its force acts over;
 //  - crosses: the centre's coordinate along `axis` passes `value`, either way;
 //  - turns-back: the centre's coordinate along `axis` falls `distance` below the largest it had
-//    since the previous event; the event is when it had that largest value.
+//    since the previous event; the event is when it had that largest value. With a `value`, the
+//    turn that counts is the one that takes the body back `distance` short of `value` after it
+//    went `distance` beyond it: the event is when that retreat began, the highest point before it
+//    got back, and a retreat that ended in another advance of `distance` is not it.
 enum class BodyEventKind { Moves, Reaches, Crosses, TurnsBack };
 struct BodyEventSpec {
   std::string name;
   BodyEventKind when = BodyEventKind::Moves;
   int axis = -1;  // 0, 1, 2 for x, y, z; -1: the whole displacement (moves only)
   double distance = 0.0;
-  double value = 0.0;
+  std::optional<double> value;  // crosses: required; turns-back: the coordinate it returns to
   std::string frontier;
   SourceLocation where;
 };
