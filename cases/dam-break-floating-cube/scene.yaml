@@ -51,5 +51,6 @@ validation:
     - {name: leaves-obstacle-2, when: moves, axis: y, distance: 0.03}
     - {name: passes-obstacle-2, when: crosses, axis: x, value: 2.95}
     # carried back upstream of obstacle 2 by the main flow: the start of the retreat that takes it
-    # back past x = 2.95, not a drift back into the obstacle's lee that ends in another advance
+    # back past x = 2.95 (to 3 cm short of it), not a drift into the obstacle's lee that ends in
+    # another advance
     - {name: moves-back, when: turns-back, axis: x, distance: 0.03, value: 2.95}
