@@ -9,7 +9,11 @@ gravity: [0, 0, -9.81]
 # The paper's input: K = 6e4 Pa (c = 7.75 m/s), alpha = 0.05.
 fluid: {density: 1000, bulk_modulus: 6.0e4, artificial_viscosity: 0.05, density_diffusion: 0.1}
 resolution: {dx: 0.0125, h_over_dx: 1.3, body_dx_ratio: 1.6666666667}   # dx/dx_s = 5/3
-time: {start: 2.0, end: 6.2, cfl: 0.1}
+# To 7.0 s: the account's cube moves back at about 5.5 s. A return that starts at the end of the
+# window (6.0 s) needs most of a second, at the return flow's 0.1-0.3 m/s, to carry the cube from
+# beside obstacle 2 to 3 cm upstream of its face, where moves-back counts it. A run to 6.2 s cut
+# such returns off.
+time: {start: 2.0, end: 7.0, cfl: 0.1}
 frontiers:
   - {name: channel, mesh: ../../assets/channel-3.5x0.5x0.5-open.obj, side: inside}
   - {name: obstacle-1, mesh: ../../assets/obstacle-0.15x0.15x0.75.obj, side: outside,
