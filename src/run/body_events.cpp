@@ -107,9 +107,9 @@ struct Contact {
     if (gap(body, track, k, walls) <= distance) return true;
     if (force_reach <= 0.0) return false;
     const Mat3 turn = track.q[k].toRotationMatrix();
-    for (std::uint32_t i = body.first; i < body.first + body.count; ++i)
-      if (particles.area[i] > 0.0 &&
-          nearest_wall(walls, track.x[k] + turn * particles.offset[i]).distance <= force_reach)
+    // The body's surface particles come first in its range (BodyParticleSet::surface_count).
+    for (std::uint32_t i = body.first; i < body.first + body.surface_count; ++i)
+      if (nearest_wall(walls, track.x[k] + turn * particles.offset[i]).distance <= force_reach)
         return true;
     return false;
   }
